@@ -1,0 +1,140 @@
+// impulse: the command line. Parses arguments, loads lessons, prints what the solver found.
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "explain/json_report.hpp"
+#include "explain/solution_steps.hpp"
+#include "lesson/bundled_lessons.hpp"
+#include "lesson/lesson.hpp"
+#include "step_through.hpp"
+
+using namespace impulse;
+
+namespace {
+
+// Exit codes: 0 success, 1 a lesson is wrong (message names file, line, key), 2 bad usage.
+constexpr int kLessonError = 1;
+constexpr int kUsageError = 2;
+
+struct Options {
+    std::string lesson;
+    std::vector<std::string> lessons;
+    bool json = false;
+    bool interactive = false;
+};
+
+int solve(const Options& o, const std::string& argv0) {
+    const Lesson lesson = loadLesson(resolveLessonArgument(o.lesson, argv0));
+    const SimulationResult result = solveLesson(lesson);
+    if (o.json) std::cout << jsonReport(lesson, result).dump(2) << "\n";
+    else std::cout << solutionText(workedSolution(lesson, result));
+    return 0;
+}
+
+int step(const Options& o, const std::string& argv0) {
+    const Lesson lesson = loadLesson(resolveLessonArgument(o.lesson, argv0));
+    const SimulationResult result = solveLesson(lesson);
+    stepThrough(workedSolution(lesson, result), std::cin, std::cout, o.interactive || isatty(STDIN_FILENO));
+    return 0;
+}
+
+int validate(const Options& o, const std::string& argv0) {
+    int failures = 0;
+    for (const auto& arg : o.lessons) {
+        try {
+            const Lesson lesson = loadLesson(resolveLessonArgument(arg, argv0));
+            const SimulationResult result = solveLesson(lesson);
+            std::cout << lesson.path << ": ok: \"" << lesson.title << "\", " << lesson.bodies.size() << " bodies, "
+                      << result.collisions.size() << " collision" << (result.collisions.size() == 1 ? "" : "s")
+                      << "\n";
+        } catch (const LessonError& e) {
+            std::cerr << e.what() << "\n";
+            ++failures;
+        }
+    }
+    return failures ? kLessonError : 0;
+}
+
+int listLessons(const std::string& argv0) {
+    const auto paths = bundledLessons(argv0);
+    std::cout << "Bundled lessons (" << bundledLessonsDir(argv0) << "):\n";
+    for (const auto& path : paths) {
+        const std::string file = std::filesystem::path(path).filename().string();
+        try {
+            std::cout << "  " << file << "  " << loadLesson(path).title << "\n";
+        } catch (const LessonError& e) {
+            std::cout << "  " << file << "  (invalid: " << e.message() << ")\n";
+        }
+    }
+    if (paths.empty()) std::cout << "  (none found; set IMPULSE_LESSONS_DIR)\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{
+        "impulse: worked solutions of 2D rigid-body collisions, from lesson files.\n"
+        "Exact event-driven solver: each collision at its exact time, resolved with the impulse\n"
+        "  j = -(1+e) (v1-v2).n / (1/m1 + 1/m2 + [(I1^-1 (r1 x n)) x r1 + (I2^-1 (r2 x n)) x r2].n)\n"
+        "LESSON is a lesson file, or the start of a bundled lesson's name (see 'impulse lessons').\n"
+        "Exit codes: 0 ok, 1 a lesson is wrong (the message names file:line:column and key), 2 bad usage.",
+        "impulse"};
+    app.require_subcommand(1);
+    app.footer("Examples:\n  impulse solve lessons/7.1-oblique-balls.toml\n  impulse step 7.2\n"
+               "  impulse solve 7.1 --json\n  impulse validate lessons/*.toml\n  impulse lessons");
+    Options o;
+
+    CLI::App* solveCmd = app.add_subcommand("solve", "Print the worked solution of a lesson, as the exercise sheet does");
+    solveCmd->add_option("LESSON", o.lesson, "Lesson file (.toml) or bundled lesson name")->required();
+    solveCmd->add_flag("--json", o.json,
+                       "Print one JSON object instead: every collision in time order with time, bodies, point, "
+                       "normal (from the first named body to the second), impulse (the first body receives "
+                       "+impulse*normal; negative when approaching), before/after velocities, the per-point trace "
+                       "and the conservation audit");
+    solveCmd->footer("Without a 'duration' key the lesson stops after its first collision.\n"
+                     "Example:\n  impulse solve lessons/7.2-spinning-boxes.toml");
+
+    CLI::App* stepCmd = app.add_subcommand("step", "Walk through the worked solution one step at a time");
+    stepCmd->add_option("LESSON", o.lesson, "Lesson file (.toml) or bundled lesson name")->required();
+    stepCmd->add_flag("--interactive", o.interactive,
+                      "Ask after each step even when standard input is not a terminal");
+    stepCmd->footer("Keys: Enter or n = next step, b = back, q = quit.\n"
+                    "When standard input is not a terminal, every step is printed and impulse exits.\n"
+                    "Example:\n  impulse step lessons/7.1-oblique-balls.toml");
+
+    CLI::App* validateCmd = app.add_subcommand("validate", "Check lesson files without printing a solution");
+    validateCmd->add_option("LESSON", o.lessons, "Lesson files")->required();
+    validateCmd->footer("Checks syntax, keys, types, values, overlaps at the start, and that something collides.\n"
+                        "Prints 'ok' per good file; errors go to standard error; exit code 1 if any file is wrong.\n"
+                        "Example:\n  impulse validate lessons/*.toml");
+
+    app.add_subcommand("lessons", "List the bundled lessons with their titles")
+        ->footer("Example:\n  impulse lessons");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return kUsageError;
+    }
+
+    const std::string argv0 = argv[0];
+    try {
+        if (solveCmd->parsed()) return solve(o, argv0);
+        if (stepCmd->parsed()) return step(o, argv0);
+        if (validateCmd->parsed()) return validate(o, argv0);
+        return listLessons(argv0);
+    } catch (const LessonError& e) {
+        std::cerr << e.what() << "\n";
+        return kLessonError;
+    }
+}

@@ -1,0 +1,132 @@
+#include "json_report.hpp"
+
+namespace impulse {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json pair(const Vec2& v) { return json::array({v.x(), v.y()}); }
+
+const char* stopName(StopReason r) {
+    switch (r) {
+        case StopReason::FirstCollision: return "first_collision";
+        case StopReason::Duration: return "duration";
+        case StopReason::NoMoreCollisions: return "no_more_collisions";
+        case StopReason::Stalled: return "stalled";
+        case StopReason::TooManyEvents: return "too_many_events";
+    }
+    return "";
+}
+
+const char* featureName(ContactFeature f) {
+    switch (f) {
+        case ContactFeature::CircleCircle: return "circle_circle";
+        case ContactFeature::CircleOnFace: return "circle_on_face";
+        case ContactFeature::CircleOnCorner: return "circle_on_corner";
+        case ContactFeature::CornerOfBody1: return "corner_of_body1";
+        case ContactFeature::CornerOfBody2: return "corner_of_body2";
+    }
+    return "";
+}
+
+json states(const Lesson& lesson, const CollisionRecord& c, const std::array<BodyState, 2>& s) {
+    json out = json::array();
+    for (int k = 0; k < 2; ++k)
+        out.push_back({{"name", lesson.names[k == 0 ? c.body1 : c.body2]},
+                       {"velocity", pair(s[k].velocity)},
+                       {"angular_velocity", s[k].angularVelocity}});
+    return out;
+}
+
+json contact(const PointTrace& p, bool rotation) {
+    json j = {{"point", pair(p.point)}, {"feature", featureName(p.feature)}};
+    if (rotation) j["r1"] = pair(p.r1), j["r2"] = pair(p.r2);
+    j["vp1"] = pair(p.vp1);
+    j["vp2"] = pair(p.vp2);
+    j["vn"] = p.vn;
+    j["vt"] = p.vt;
+    j["numerator"] = p.numerator;
+    j["inv_mass1"] = p.invMass1;
+    j["inv_mass2"] = p.invMass2;
+    if (rotation) j["angular1"] = p.angular1, j["angular2"] = p.angular2;
+    j["denominator"] = p.denominator;
+    j["j"] = p.j;
+    j["jt"] = p.jt;
+    j["vn_after"] = p.vnAfter;
+    j["vt_after"] = p.vtAfter;
+    j["measured_restitution"] = p.measuredRestitution;
+    return j;
+}
+
+}  // namespace
+
+nlohmann::ordered_json jsonReport(const Lesson& lesson, const SimulationResult& r) {
+    json out;
+    out["title"] = lesson.title;
+    out["question"] = lesson.question;
+    out["restitution"] = lesson.settings.restitution;
+    out["models"] = {{"gravity", r.models.gravity},
+                     {"rotation", r.models.rotation},
+                     {"friction", r.models.friction},
+                     {"static_bodies", r.models.staticBodies}};
+    out["stop"] = stopName(r.stop);
+    out["end_time"] = r.endTime;
+    json cs = json::array();
+    for (const CollisionRecord& c : r.collisions) {
+        Vec2 point = c.points[0].point;
+        if (c.pointCount == 2 && c.impulse != 0)  // the centre of pressure of the two impulses
+            point = (c.points[0].j * c.points[0].point + c.points[1].j * c.points[1].point) / c.impulse;
+        json j;
+        j["time"] = c.time;
+        j["bodies"] = {lesson.names[c.body1], lesson.names[c.body2]};
+        j["point"] = pair(point);
+        j["normal"] = pair(c.normal);
+        j["tangent"] = pair(c.tangent);
+        j["impulse"] = c.impulse;
+        j["restitution"] = c.restitution;
+        j["resting_contact"] = c.restingContact;
+        j["before"] = states(lesson, c, c.before);
+        j["after"] = states(lesson, c, c.after);
+        json pts = json::array();
+        for (int k = 0; k < c.pointCount; ++k) pts.push_back(contact(c.points[k], c.models.rotation));
+        j["contacts"] = pts;
+        if (c.friction)
+            j["friction"] = {{"mu", c.friction->mu},
+                             {"sticking", c.friction->sticking},
+                             {"sticking_impulse", c.friction->stickingImpulse},
+                             {"limit", c.friction->limit}};
+        if (c.localFrame) {
+            const auto& f = *c.localFrame;
+            j["local_frame"] = {{"v1n", f.v1n}, {"v1p", f.v1p}, {"v2n", f.v2n}, {"v2p", f.v2p},
+                                {"v1n_after", f.v1nAfter}, {"v1p_after", f.v1pAfter},
+                                {"v2n_after", f.v2nAfter}, {"v2p_after", f.v2pAfter},
+                                {"v1_after", pair(f.v1After)}, {"v2_after", pair(f.v2After)},
+                                {"max_difference", f.maxDifference}};
+        }
+        const auto& a = c.audit;
+        j["audit"] = {{"reference_point", pair(a.referencePoint)},
+                      {"momentum_before", pair(a.momentumBefore)},
+                      {"momentum_after", pair(a.momentumAfter)},
+                      {"external_impulse", pair(a.externalImpulse)},
+                      {"angular_momentum_before", a.angularMomentumBefore},
+                      {"angular_momentum_after", a.angularMomentumAfter},
+                      {"energy_before", a.energyBefore},
+                      {"energy_after", a.energyAfter},
+                      {"energy_lost", a.energyLost},
+                      {"conserved", a.conserved}};
+        cs.push_back(j);
+    }
+    out["collisions"] = cs;
+    json fin = json::array();
+    const Keyframe& last = r.keyframes.back();
+    for (size_t i = 0; i < last.bodies.size(); ++i)
+        fin.push_back({{"name", lesson.names[i]},
+                       {"position", pair(last.bodies[i].position)},
+                       {"angle", last.bodies[i].angle},
+                       {"velocity", pair(last.bodies[i].velocity)},
+                       {"angular_velocity", last.bodies[i].angularVelocity}});
+    out["final"] = fin;
+    return out;
+}
+
+}  // namespace impulse

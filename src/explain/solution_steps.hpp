@@ -1,0 +1,22 @@
+// The worked solution, step by step, in the form of the lecture sheet. Formats what the solver
+// recorded (the collision trace) and the lesson's own data; it never recomputes physics.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lesson/lesson.hpp"
+
+namespace impulse {
+
+struct SolutionStep {
+    std::string title;
+    std::vector<std::string> lines;
+};
+
+std::vector<SolutionStep> workedSolution(const Lesson& lesson, const SimulationResult& result);
+
+// The whole solution as text (steps separated by blank lines).
+std::string solutionText(const std::vector<SolutionStep>& steps);
+
+}  // namespace impulse

@@ -1,0 +1,41 @@
+// A lesson: one exercise, as a teacher writes it in lessons/*.toml, turned into a scene.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lesson_error.hpp"
+#include "physics/body.hpp"
+#include "physics/world.hpp"
+
+namespace impulse {
+
+struct Lesson {
+    std::string path;                 // as given, for messages
+    std::string title;
+    std::string question;             // may be empty
+    bool restitutionGiven = false;    // false: the default e = 1 applies
+    WorldSettings settings;           // gravity, restitution, friction, duration
+    std::vector<std::string> names;   // one per body, unique
+    std::vector<Body> bodies;         // SI units, radians
+    std::vector<SourceLocation> bodyLocations;  // the [[body]] header of each
+};
+
+// Reads and checks a lesson file. Throws LessonError, naming file, line, column and key, for
+// anything wrong: TOML syntax, missing or unknown keys, wrong types or lengths, NaN or infinite
+// numbers, impossible values, duplicate names, and bodies that overlap at the start.
+Lesson loadLesson(const std::string& path);
+
+// The same, from text in memory (`path` is used in messages only).
+Lesson parseLesson(const std::string& text, const std::string& path);
+
+// Runs the lesson's scene. Throws LessonError if nothing ever collides, or the event-driven
+// solver cannot get past an instant (named in the message).
+SimulationResult solveLesson(const Lesson& lesson);
+
+// Every key the loader knows, for documentation and suggestions.
+const std::vector<std::string>& lessonTopLevelKeys();
+const std::vector<std::string>& lessonBodyKeys();
+
+}  // namespace impulse

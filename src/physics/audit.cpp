@@ -1,0 +1,67 @@
+#include "audit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace impulse {
+namespace {
+
+Vec2 momentum(const Body& b) { return b.isStatic ? Vec2::Zero() : Vec2(b.mass * b.velocity); }
+
+// Angular momentum about O: I w (spin) + r x m v (orbital). Spin counts only with rotation.
+double angularMomentum(const Body& b, const Vec2& O, bool rotation) {
+    if (b.isStatic) return 0.0;
+    return (rotation ? b.inertia * b.angularVelocity : 0.0) + cross(b.position - O, b.mass * b.velocity);
+}
+
+double kineticEnergy(const Body& b, bool rotation) {
+    if (b.isStatic) return 0.0;
+    return 0.5 * b.mass * b.velocity.squaredNorm() +
+           (rotation ? 0.5 * b.inertia * b.angularVelocity * b.angularVelocity : 0.0);
+}
+
+}  // namespace
+
+ConservationAudit auditCollision(const Body& b1Before, const Body& b2Before, const Body& b1After,
+                                 const Body& b2After, const CollisionRecord& rec) {
+    const bool rot = rec.models.rotation;
+    ConservationAudit a;
+    a.referencePoint = rec.points[0].point;
+    const Vec2 O = a.referencePoint;
+    a.momentumBefore = momentum(b1Before) + momentum(b2Before);
+    a.momentumAfter = momentum(b1After) + momentum(b2After);
+    a.angularMomentumBefore = angularMomentum(b1Before, O, rot) + angularMomentum(b2Before, O, rot);
+    a.angularMomentumAfter = angularMomentum(b1After, O, rot) + angularMomentum(b2After, O, rot);
+    a.energyBefore = kineticEnergy(b1Before, rot) + kineticEnergy(b2Before, rot);
+    a.energyAfter = kineticEnergy(b1After, rot) + kineticEnergy(b2After, rot);
+    a.energyLost = a.energyBefore - a.energyAfter;
+
+    // A static body's impulse on the moving one is external to the moving system.
+    const double side = b2Before.isStatic ? 1.0 : (b1Before.isStatic ? -1.0 : 0.0);
+    for (int k = 0; k < rec.pointCount; ++k) {
+        const PointTrace& pt = rec.points[k];
+        const Vec2 P = side * (pt.j * rec.normal + pt.jt * rec.tangent);
+        a.externalImpulse += P;
+        a.externalAngularImpulse += cross(pt.point - O, P);
+    }
+    a.momentumError = (a.momentumAfter - a.momentumBefore - a.externalImpulse).norm();
+    a.angularMomentumError = std::abs(a.angularMomentumAfter - a.angularMomentumBefore - a.externalAngularImpulse);
+
+    // Round-off scales: the largest momentum (or moment of it) that entered the sums.
+    const double pScale = std::max({b1Before.isStatic ? 0.0 : (b1Before.mass * b1Before.velocity).norm(),
+                                    b2Before.isStatic ? 0.0 : (b2Before.mass * b2Before.velocity).norm(),
+                                    a.externalImpulse.norm(), std::abs(rec.impulse), 1e-300});
+    double lever = 0;
+    for (const Body* b : {&b1Before, &b2Before})
+        if (!b->isStatic) lever = std::max(lever, (b->position - O).norm() + boundingRadius(b->shape));
+    const double lScale = pScale * std::max(lever, 1e-300) +
+                          (rot ? std::max(std::abs(b1Before.isStatic ? 0 : b1Before.inertia * b1Before.angularVelocity),
+                                          std::abs(b2Before.isStatic ? 0 : b2Before.inertia * b2Before.angularVelocity))
+                               : 0.0);
+    const double eps = 1e-10;
+    a.conserved = a.momentumError <= eps * pScale && a.angularMomentumError <= eps * lScale &&
+                  a.energyLost >= -eps * std::max(a.energyBefore, 1e-300);
+    return a;
+}
+
+}  // namespace impulse

@@ -1,0 +1,34 @@
+// A rigid body in the plane: pose, velocity, and mass properties.
+#pragma once
+
+#include "shape.hpp"
+#include "vec.hpp"
+
+namespace impulse {
+
+struct Body {
+    Shape shape = Circle{};
+    Vec2 position = Vec2::Zero();   // m, centre of mass
+    double angle = 0.0;             // rad, counter-clockwise
+    Vec2 velocity = Vec2::Zero();   // m/s
+    double angularVelocity = 0.0;   // rad/s about +z
+    double mass = 1.0;              // kg; +inf for a static body
+    double invMass = 1.0;           // 1/kg; 0 for a static body
+    double inertia = 0.5;           // kg m^2 about the centre of mass; +inf when static
+    double invInertia = 2.0;        // 0 for a static body
+    bool isStatic = false;
+
+    // World position of a point given in the body's frame.
+    Vec2 toWorld(const Vec2& local) const { return position + rotate(local, angle); }
+    // Velocity of the material point of this body at world position x: v + w x r.
+    Vec2 pointVelocity(const Vec2& x) const { return velocity + cross(angularVelocity, x - position); }
+};
+
+// A moving body whose inertia follows from its shape and mass.
+Body makeDynamicBody(const Shape& shape, double mass, const Vec2& position, double angle,
+                     const Vec2& velocity, double angularVelocity);
+
+// A body with infinite mass and inertia that never moves.
+Body makeStaticBody(const Shape& shape, const Vec2& position, double angle);
+
+}  // namespace impulse

@@ -1,0 +1,212 @@
+#include "collide.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace impulse {
+namespace {
+
+// ---------------------------------------------------------------- box helpers
+
+struct BoxGeometry {
+    std::array<Vec2, 4> vertex;  // world, counter-clockwise, see the drawing in collide.hpp
+    std::array<Vec2, 4> normal;  // world outward normal of edge k (v_k -> v_k+1)
+    Vec2 centre;
+};
+
+BoxGeometry boxGeometry(const Body& body) {
+    const Vec2 h = std::get<Box>(body.shape).halfExtents();
+    const std::array<Vec2, 4> local = {Vec2(-h.x(), -h.y()), Vec2(h.x(), -h.y()), Vec2(h.x(), h.y()),
+                                       Vec2(-h.x(), h.y())};
+    const std::array<Vec2, 4> localNormal = {Vec2(0, -1), Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0)};
+    BoxGeometry g;
+    for (int k = 0; k < 4; ++k) {
+        g.vertex[k] = body.toWorld(local[k]);
+        g.normal[k] = rotate(localNormal[k], body.angle);
+    }
+    g.centre = body.position;
+    return g;
+}
+
+struct FaceSeparation {
+    double separation;
+    int edge;
+};
+
+// Separating-axis test over the faces of `ref`: for each face, how far the deepest vertex of
+// `other` lies outside it. The largest of these is > 0 exactly when the boxes are apart.
+FaceSeparation maxFaceSeparation(const BoxGeometry& ref, const BoxGeometry& other) {
+    FaceSeparation best{-INFINITY, 0};
+    for (int i = 0; i < 4; ++i) {
+        double deepest = INFINITY;
+        for (const Vec2& w : other.vertex) deepest = std::min(deepest, (w - ref.vertex[i]).dot(ref.normal[i]));
+        if (deepest > best.separation) best = {deepest, i};  // strict: the first face wins ties
+    }
+    return best;
+}
+
+struct ClipVertex {
+    Vec2 x;
+    bool isIncidentCorner;  // true: an original vertex of the incident edge
+};
+
+// Keeps the part of segment [in0, in1] on the side dot(n, x) <= offset (Sutherland-Hodgman).
+int clipSegment(std::array<ClipVertex, 2>& out, const std::array<ClipVertex, 2>& in, const Vec2& n,
+                double offset) {
+    int count = 0;
+    const double d0 = n.dot(in[0].x) - offset;
+    const double d1 = n.dot(in[1].x) - offset;
+    if (d0 <= 0) out[count++] = in[0];
+    if (d1 <= 0) out[count++] = in[1];
+    if (d0 * d1 < 0 && count < 2) {
+        const double s = d0 / (d0 - d1);
+        out[count++] = {in[0].x + s * (in[1].x - in[0].x), false};  // a corner of the reference face
+    }
+    return count;
+}
+
+// How well the outward normal n of a body at c points at the other body at cOther.
+double alignment(const Vec2& n, const Vec2& c, const Vec2& cOther) {
+    const Vec2 d = cOther - c;
+    const double len = d.norm();
+    return len > 0 ? n.dot(d) / len : 0.0;
+}
+
+Manifold collideBoxes(const Body& a, const Body& b, double tolerance) {
+    const BoxGeometry ga = boxGeometry(a), gb = boxGeometry(b);
+    const FaceSeparation sa = maxFaceSeparation(ga, gb);
+    const FaceSeparation sb = maxFaceSeparation(gb, ga);
+
+    // The reference face is the face of least penetration (largest separation). When the two
+    // bodies' best faces tie within the tolerance (corner on corner, or two equal faces flush),
+    // the face whose normal points most nearly at the other body's centre is taken, and body 1's
+    // face on an exact tie, so the choice is deterministic and symmetric in spirit.
+    bool refIsB;
+    if (sb.separation > sa.separation + tolerance) refIsB = true;
+    else if (sa.separation > sb.separation + tolerance) refIsB = false;
+    else refIsB = alignment(gb.normal[sb.edge], gb.centre, ga.centre) >
+                  alignment(ga.normal[sa.edge], ga.centre, gb.centre) + 1e-12;
+
+    const BoxGeometry& ref = refIsB ? gb : ga;
+    const BoxGeometry& inc = refIsB ? ga : gb;
+    const int refEdge = refIsB ? sb.edge : sa.edge;
+    const Vec2 nRef = ref.normal[refEdge];
+
+    // The incident edge is the edge of the other box most anti-parallel to the reference normal.
+    int incEdge = 0;
+    double minDot = INFINITY;
+    for (int k = 0; k < 4; ++k) {
+        const double d = inc.normal[k].dot(nRef);
+        if (d < minDot - 1e-12) minDot = d, incEdge = k;
+    }
+    std::array<ClipVertex, 2> incident = {ClipVertex{inc.vertex[incEdge], true},
+                                          ClipVertex{inc.vertex[(incEdge + 1) % 4], true}};
+
+    // Clip the incident edge to the side planes of the reference face.
+    const Vec2 v1 = ref.vertex[refEdge], v2 = ref.vertex[(refEdge + 1) % 4];
+    const Vec2 t = (v2 - v1).normalized();
+    std::array<ClipVertex, 2> c1{}, c2{};
+    Manifold m;
+    m.normal = refIsB ? Vec2(-nRef) : nRef;
+    m.separation = std::max(sa.separation, sb.separation);
+    if (clipSegment(c1, incident, -t, -t.dot(v1)) < 2 || clipSegment(c2, c1, t, t.dot(v2)) < 2) {
+        // The incident edge lies wholly beside the reference face (corner near corner): the
+        // contact is the incident body's deepest corner itself.
+        const int k = (incident[0].x - v1).dot(nRef) <= (incident[1].x - v1).dot(nRef) ? 0 : 1;
+        c2 = {incident[k], incident[k]};
+    }
+
+    double sep[2];
+    for (int i = 0; i < 2; ++i) sep[i] = (c2[i].x - v1).dot(nRef);
+    const double minSep = std::min(sep[0], sep[1]);
+    const int candidates = (c2[0].x == c2[1].x) ? 1 : 2;
+    for (int i = 0; i < candidates; ++i) {
+        if (sep[i] > minSep + tolerance) continue;  // this end of the edge is not touching
+        ContactPoint& p = m.points[m.pointCount++];
+        p.point = c2[i].x - 0.5 * sep[i] * nRef;
+        p.separation = sep[i];
+        // An incident vertex is a corner of the incident body on the reference face; a clipped
+        // point is a corner of the reference body on the incident face.
+        const bool cornerOfB = (c2[i].isIncidentCorner != refIsB);
+        p.feature = cornerOfB ? ContactFeature::CornerOfBody2 : ContactFeature::CornerOfBody1;
+    }
+    m.faceNormalOfBody1 = !refIsB;
+    m.faceNormalOfBody2 = refIsB;
+    return m;
+}
+
+// Circle (body c) against box (body b). The normal returned points from the box to the circle.
+Manifold collideCircleBox(const Body& c, const Body& b) {
+    const double r = std::get<Circle>(c.shape).radius;
+    const Vec2 h = std::get<Box>(b.shape).halfExtents();
+    const Vec2 local = rotate(c.position - b.position, -b.angle);  // circle centre in the box frame
+    const Vec2 q = local.cwiseMax(-h).cwiseMin(h);                  // closest point of the box
+    Manifold m;
+    m.pointCount = 1;
+    ContactPoint& p = m.points[0];
+    Vec2 nLocal, surface;
+    if (local != q) {
+        // Centre outside the box: the closest point is on a face, or a corner when both clamp.
+        const Vec2 d = local - q;
+        const double dist = d.norm();
+        nLocal = d / dist;
+        surface = q;
+        m.separation = dist - r;
+        const bool clampedX = std::abs(local.x()) > h.x(), clampedY = std::abs(local.y()) > h.y();
+        p.feature = (clampedX && clampedY) ? ContactFeature::CircleOnCorner : ContactFeature::CircleOnFace;
+    } else {
+        // Centre inside the box (deep overlap): push out through the nearest face.
+        const double dx = h.x() - std::abs(local.x()), dy = h.y() - std::abs(local.y());
+        if (dx <= dy) {
+            nLocal = Vec2(local.x() >= 0 ? 1.0 : -1.0, 0.0);
+            surface = Vec2(nLocal.x() * h.x(), local.y());
+            m.separation = -dx - r;
+        } else {
+            nLocal = Vec2(0.0, local.y() >= 0 ? 1.0 : -1.0);
+            surface = Vec2(local.x(), nLocal.y() * h.y());
+            m.separation = -dy - r;
+        }
+        p.feature = ContactFeature::CircleOnFace;
+    }
+    m.normal = rotate(nLocal, b.angle);
+    const Vec2 surfaceWorld = b.toWorld(surface);
+    p.point = surfaceWorld + 0.5 * m.separation * m.normal;
+    p.separation = m.separation;
+    return m;
+}
+
+Manifold collideCircles(const Body& a, const Body& b) {
+    const double ra = std::get<Circle>(a.shape).radius, rb = std::get<Circle>(b.shape).radius;
+    const Vec2 d = b.position - a.position;
+    const double dist = d.norm();
+    Manifold m;
+    // Coincident centres have no line of centres; +x is a deterministic choice.
+    m.normal = dist > 0 ? Vec2(d / dist) : Vec2(1.0, 0.0);
+    m.separation = dist - ra - rb;
+    m.pointCount = 1;
+    m.points[0].point = a.position + m.normal * (ra + 0.5 * m.separation);
+    m.points[0].separation = m.separation;
+    m.points[0].feature = ContactFeature::CircleCircle;
+    return m;
+}
+
+}  // namespace
+
+Manifold collide(const Body& a, const Body& b, double tolerance) {
+    const bool ca = isCircle(a.shape), cb = isCircle(b.shape);
+    if (ca && cb) return collideCircles(a, b);
+    if (!ca && !cb) return collideBoxes(a, b, tolerance);
+    if (ca) {  // circle is body 1: flip the box-to-circle normal so it points from 1 to 2
+        Manifold m = collideCircleBox(a, b);
+        m.normal = -m.normal;
+        m.faceNormalOfBody2 = m.points[0].feature == ContactFeature::CircleOnFace;
+        return m;
+    }
+    Manifold m = collideCircleBox(b, a);
+    m.faceNormalOfBody1 = m.points[0].feature == ContactFeature::CircleOnFace;
+    return m;
+}
+
+double separation(const Body& a, const Body& b) { return collide(a, b, 0.0).separation; }
+
+}  // namespace impulse

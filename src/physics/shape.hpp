@@ -1,0 +1,32 @@
+// Shapes: a circle or a box, as a variant (no class hierarchy).
+#pragma once
+
+#include <variant>
+
+#include "vec.hpp"
+
+namespace impulse {
+
+struct Circle {
+    double radius = 1.0;  // m
+};
+
+struct Box {
+    double width = 1.0;   // m, along the body's local x axis
+    double height = 1.0;  // m, along the body's local y axis
+    Vec2 halfExtents() const { return Vec2(0.5 * width, 0.5 * height); }
+};
+
+using Shape = std::variant<Circle, Box>;
+
+// Moment of inertia about the centre of mass for unit mass (multiply by m):
+// disc r^2/2, box (w^2 + h^2)/12 (the lecture's I_zz).
+double inertiaPerUnitMass(const Shape& shape);
+
+// Radius of the smallest circle about the centre that holds the shape.
+double boundingRadius(const Shape& shape);
+
+inline bool isCircle(const Shape& s) { return std::holds_alternative<Circle>(s); }
+inline bool isBox(const Shape& s) { return std::holds_alternative<Box>(s); }
+
+}  // namespace impulse

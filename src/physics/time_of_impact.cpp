@@ -1,0 +1,127 @@
+#include "time_of_impact.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "collide.hpp"
+#include "motion.hpp"
+
+namespace impulse {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct PairMotion {
+    const Body& a;
+    const Vec2& accA;
+    const Body& b;
+    const Vec2& accB;
+
+    double separationAt(double t) const { return separation(advanced(a, accA, t), advanced(b, accB, t)); }
+
+    // Longest step from t that cannot close more than the separation d (see the header).
+    double safeStep(double t, double d) const {
+        const Vec2 vRel = (b.velocity + accB * t) - (a.velocity + accA * t);
+        const double spin = std::abs(a.angularVelocity) * boundingRadius(a.shape) +
+                            std::abs(b.angularVelocity) * boundingRadius(b.shape);
+        const double V = vRel.norm() + spin;
+        const double A = (accB - accA).norm();
+        if (V == 0 && A == 0) return kInf;
+        // Positive root of A dt^2 / 2 + V dt = d, in the form that does not cancel.
+        return 2.0 * d / (V + std::sqrt(V * V + 2.0 * A * d));
+    }
+};
+
+// Illinois regula falsi on a bracket with f(lo) > 0 >= f(hi).
+double refineRoot(const PairMotion& m, double lo, double flo, double hi, double fhi) {
+    int side = 0;
+    for (int i = 0; i < 400; ++i) {
+        const double width = hi - lo;
+        if (width <= std::max(1e-15, 4e-16 * std::abs(hi))) break;
+        double t = (flo * hi - fhi * lo) / (flo - fhi);
+        if (!(t > lo && t < hi) || i % 8 == 7) t = 0.5 * (lo + hi);  // keep a bisection safeguard
+        const double f = m.separationAt(t);
+        if (f > 0) {
+            lo = t, flo = f;
+            if (side == +1) fhi *= 0.5;
+            side = +1;
+        } else {
+            hi = t, fhi = f;
+            if (side == -1) flo *= 0.5;
+            side = -1;
+        }
+    }
+    return lo;
+}
+
+}  // namespace
+
+std::optional<double> timeOfImpact(const Body& a, const Vec2& accA, const Body& b, const Vec2& accB,
+                                   double horizon, const ToiSettings& s) {
+    const PairMotion m{a, accA, b, accB};
+    double t = 0.0;
+    double d = m.separationAt(0.0);
+
+    if (d <= s.tolerance) {
+        // Touching now (and not approaching, or it would have been resolved): find where the
+        // bodies are clearly apart. Should they dig in instead, that is a contact now.
+        double h = 1e-12;
+        for (int i = 0;; ++i) {
+            if (h > horizon || i > 200) return std::nullopt;
+            const double dh = m.separationAt(h);
+            if (dh < -s.tolerance) return 0.0;
+            if (dh > s.tolerance) {
+                t = h, d = dh;
+                break;
+            }
+            h *= 2.0;
+        }
+    }
+
+    for (int iter = 0; iter < s.maxIterations; ++iter) {
+        const double step = m.safeStep(t, d);
+        if (!(t + step <= horizon)) return std::nullopt;  // no contact possible before the horizon
+        const double tn = t + step;
+        const double dn = m.separationAt(tn);
+        if (dn <= 0) return refineRoot(m, t, d, tn, dn);
+        t = tn, d = dn;
+        if (d > s.tolerance) continue;
+        // Within the touching tolerance: probe ahead for the crossing.
+        double h = m.safeStep(t, d);
+        double lastT = t, lastD = d;
+        for (int k = 0; k < 60 && t + h <= horizon; ++k, h *= 2.0) {
+            const double tp = t + h, dp = m.separationAt(tp);
+            if (dp <= 0) return refineRoot(m, lastT, lastD, tp, dp);
+            if (dp > 4 * s.tolerance) break;  // they pass by (a graze): keep advancing
+            lastT = tp, lastD = dp;
+        }
+        t = lastT, d = lastD;
+        if (d <= s.tolerance) {
+            // Still grazing: step past the probed window before resuming.
+            const double tp = t + h;
+            if (!(tp <= horizon)) return std::nullopt;
+            const double dp = m.separationAt(tp);
+            if (dp <= 0) return refineRoot(m, t, d, tp, dp);
+            t = tp, d = dp;
+        }
+    }
+    return std::nullopt;
+}
+
+double escapeTime(const Body& a, const Vec2& accA, const Body& b, const Vec2& accB) {
+    const double R = boundingRadius(a.shape) + boundingRadius(b.shape);
+    const double p = (b.position - a.position).norm();
+    const double v = (b.velocity - a.velocity).norm();
+    const double acc = (accB - accA).norm();
+    // |x(t)| >= acc t^2/2 - v t - p, and >= v t - p when acc = 0: both exceed R past these times.
+    if (acc > 0) return (v + std::sqrt(v * v + 2.0 * acc * (p + R))) / acc;
+    if (v > 0) return (p + R) / v;
+    // No relative translation: only spin can bring them together. Within one turn of the
+    // slower spinner every relative orientation of a periodic motion has been seen.
+    const double w = std::max(std::abs(a.angularVelocity), std::abs(b.angularVelocity));
+    const double wMin = std::min(std::abs(a.angularVelocity), std::abs(b.angularVelocity));
+    if (w == 0) return 0.0;
+    return 2.0 * M_PI / (wMin > 0 ? wMin : w) + 2.0 * M_PI / w;
+}
+
+}  // namespace impulse

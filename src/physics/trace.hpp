@@ -1,0 +1,94 @@
+// What the solver computed for each collision. The worked-solution text, the JSON output
+// and the tests read these records; nothing downstream recomputes physics.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "manifold.hpp"
+#include "models.hpp"
+#include "vec.hpp"
+
+namespace impulse {
+
+struct BodyState {
+    Vec2 velocity = Vec2::Zero();  // m/s
+    double angularVelocity = 0.0;  // rad/s
+};
+
+// One contact point of the collision, in the lecture's notation.
+struct PointTrace {
+    Vec2 point = Vec2::Zero();     // contact point, world
+    ContactFeature feature = ContactFeature::CircleCircle;
+    Vec2 r1 = Vec2::Zero(), r2 = Vec2::Zero();    // arms from each centre of mass (rotation only)
+    Vec2 vp1 = Vec2::Zero(), vp2 = Vec2::Zero();  // velocity of each body's material point there
+    double vn1 = 0, vn2 = 0;       // n . vp1, n . vp2
+    double vn = 0;                 // (vp1 - vp2) . n   (> 0: approaching)
+    double vt = 0;                 // (vp1 - vp2) . p
+    // The impulse formula j = numerator / (invMass1 + invMass2 + angular1 + angular2):
+    double numerator = 0;          // -(1 + e) (vp1 - vp2) . n
+    double invMass1 = 0, invMass2 = 0;
+    double angular1 = 0, angular2 = 0;  // [(I^-1 (r x n)) x r] . n = (r x n)^2 / I
+    double denominator = 0;
+    double j = 0;                  // normal impulse on body 1 along n (N s; < 0 pushes 1 back)
+    double jt = 0;                 // friction impulse on body 1 along p (N s)
+    double vnAfter = 0, vtAfter = 0;       // relative point velocity components after
+    double measuredRestitution = 0;        // -vnAfter / vn
+};
+
+// Two points solved together: K lambda = b with lambda >= 0 and complementarity, where
+// lambda = -j (impulse magnitudes) and K is the 2x2 effective-mass matrix of the normal rows.
+struct JointSolve {
+    std::array<std::array<double, 2>, 2> K{};
+    std::array<double, 2> b{};     // (1 + e) vn_k for approaching points, vn_k otherwise
+    std::array<bool, 2> active{};  // which points carry impulse (the other separates freely)
+};
+
+// Coulomb friction at the contact (only when the friction model is active).
+struct FrictionTrace {
+    double mu = 0;
+    bool sticking = false;         // true: tangential relative velocity brought to zero
+    double stickingImpulse = 0;    // the tangential impulse sticking would need (N s)
+    double limit = 0;              // mu |j|
+};
+
+// The lecture's first method for two frictionless balls: momentum and restitution along n in
+// the local (n, p) frame, with the p components unchanged.
+struct LocalFrameSolution {
+    double v1n = 0, v1p = 0, v2n = 0, v2p = 0;              // before
+    double v1nAfter = 0, v1pAfter = 0, v2nAfter = 0, v2pAfter = 0;
+    Vec2 v1After = Vec2::Zero(), v2After = Vec2::Zero();    // back in the world frame
+    double maxDifference = 0;  // largest |difference| from the impulse method's velocities (m/s)
+};
+
+struct ConservationAudit {
+    Vec2 referencePoint = Vec2::Zero();      // angular momentum is taken about this fixed point
+    Vec2 momentumBefore = Vec2::Zero(), momentumAfter = Vec2::Zero();  // kg m/s, moving bodies
+    Vec2 externalImpulse = Vec2::Zero();     // impulse from static bodies (0 if none): expected dP
+    double angularMomentumBefore = 0, angularMomentumAfter = 0;         // kg m^2/s
+    double externalAngularImpulse = 0;       // expected dL from static bodies
+    double energyBefore = 0, energyAfter = 0, energyLost = 0;           // J
+    double momentumError = 0;                // |dP - external|
+    double angularMomentumError = 0;         // |dL - external|
+    bool conserved = false;                  // all within round-off, and no energy gained
+};
+
+struct CollisionRecord {
+    double time = 0;                 // s
+    int body1 = 0, body2 = 0;        // indices into the scene's bodies; n points from 1 to 2
+    Models models;                   // the models this collision used
+    Vec2 normal = Vec2(1, 0);        // n
+    Vec2 tangent = Vec2(0, 1);       // p = n rotated +90 degrees
+    double restitution = 0;          // e used
+    bool restingContact = false;     // rebound below the touching tolerance: e taken as 0
+    int pointCount = 1;
+    std::array<PointTrace, 2> points{};
+    std::optional<JointSolve> joint;               // two-point manifolds
+    std::optional<FrictionTrace> friction;
+    std::optional<LocalFrameSolution> localFrame;  // two frictionless balls
+    double impulse = 0;              // total normal impulse on body 1 along n (sum of points)
+    std::array<BodyState, 2> before{}, after{};
+    ConservationAudit audit;
+};
+
+}  // namespace impulse

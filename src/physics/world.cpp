@@ -1,0 +1,307 @@
+#include "world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "collide.hpp"
+#include "collision_response.hpp"
+#include "motion.hpp"
+#include "restitution_impulse.hpp"
+#include "time_of_impact.hpp"
+
+namespace impulse {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+Models modelsFor(const std::vector<Body>& bodies, const WorldSettings& settings) {
+    Models m;
+    const bool anyMoving = std::any_of(bodies.begin(), bodies.end(), [](const Body& b) { return !b.isStatic; });
+    m.gravity = anyMoving && settings.gravity != Vec2::Zero();
+    m.friction = settings.friction > 0;
+    m.rotation = m.friction || std::any_of(bodies.begin(), bodies.end(), [](const Body& b) { return isBox(b.shape); });
+    m.staticBodies = std::any_of(bodies.begin(), bodies.end(), [](const Body& b) { return b.isStatic; });
+    return m;
+}
+
+double sceneSize(const std::vector<Body>& bodies) {
+    Vec2 lo = Vec2::Constant(kInf), hi = Vec2::Constant(-kInf);
+    for (const Body& b : bodies) {
+        const double r = boundingRadius(b.shape);
+        lo = lo.cwiseMin(b.position - Vec2(r, r));
+        hi = hi.cwiseMax(b.position + Vec2(r, r));
+    }
+    return bodies.empty() ? 1.0 : std::max((hi - lo).norm(), 1e-300);
+}
+
+std::vector<Overlap> findOverlaps(const std::vector<Body>& bodies, double tolerance) {
+    std::vector<Overlap> out;
+    for (size_t i = 0; i < bodies.size(); ++i)
+        for (size_t j = i + 1; j < bodies.size(); ++j) {
+            if (bodies[i].isStatic && bodies[j].isStatic) continue;
+            const double s = separation(bodies[i], bodies[j]);
+            if (s < -tolerance) out.push_back({int(i), int(j), -s});
+        }
+    return out;
+}
+
+namespace {
+
+// A body resting on a flat face of a static body.
+struct Rest {
+    int support = -1;
+    Vec2 normal = Vec2::Zero();  // unit, out of the support's face, toward the resting body
+};
+
+class EventSimulation {
+public:
+    EventSimulation(const std::vector<Body>& bodies, const WorldSettings& settings)
+        : bodies_(bodies), settings_(settings), rest_(bodies.size()) {
+        result_.models = modelsFor(bodies, settings);
+        result_.sceneSize = sceneSize(bodies);
+        result_.tolerance = 1e-9 * result_.sceneSize;
+        double speed = std::sqrt(settings.gravity.norm() * result_.sceneSize);
+        for (const Body& b : bodies)
+            speed = std::max(speed, b.velocity.norm() + std::abs(b.angularVelocity) * boundingRadius(b.shape));
+        result_.velocityTolerance = 1e-9 * speed;
+        toi_.tolerance = result_.tolerance;
+    }
+
+    // The algorithm, phase by phase.
+    SimulationResult run() {
+        double t = 0;
+        resolveContactsAt(t);
+        updateRests();
+        pushKeyframe(t);
+        const double end = settings_.duration.value_or(kInf);
+        int sameInstant = 0;
+        while (result_.stop != StopReason::Stalled) {
+            if (!settings_.duration && !result_.collisions.empty()) {
+                result_.stop = StopReason::FirstCollision;
+                break;
+            }
+            const double next = nextEventTime(t, end);
+            if (next == kInf || next >= end) {
+                if (end < kInf) advanceAll(end - t), t = end;
+                result_.stop = settings_.duration ? StopReason::Duration : StopReason::NoMoreCollisions;
+                break;
+            }
+            sameInstant = (next - t <= 1e-15 * std::max(1.0, t)) ? sameInstant + 1 : 0;
+            advanceAll(next - t);
+            t = next;
+            resolveContactsAt(t);
+            updateRests();
+            pushKeyframe(t);
+            if (sameInstant > 1000) stall(t, "contacts keep recurring at one instant");
+            if (int(result_.keyframes.size()) > settings_.maxEvents) {
+                result_.stop = StopReason::TooManyEvents;
+                result_.problem = "more than " + std::to_string(settings_.maxEvents) +
+                                  " events before t = " + std::to_string(t) + " s";
+                break;
+            }
+        }
+        result_.endTime = t;
+        if (result_.keyframes.back().time != t) pushKeyframe(t);
+        return std::move(result_);
+    }
+
+private:
+    Vec2 accelerationOf(int i) const {
+        const Body& b = bodies_[i];
+        if (b.isStatic || !result_.models.gravity) return Vec2::Zero();
+        const Vec2 g = settings_.gravity;
+        if (rest_[i].support < 0) return g;
+        const Vec2& n = rest_[i].normal;
+        return g - g.dot(n) * n;  // the face carries the normal part of gravity
+    }
+
+    bool pairMatters(int i, int j) const { return !(bodies_[i].isStatic && bodies_[j].isStatic); }
+
+    // Phase: the earliest of every pair's time of impact and every resting body's leaving time.
+    double nextEventTime(double t, double end) const {
+        double best = kInf;
+        const int n = int(bodies_.size());
+        for (int i = 0; i < n; ++i) {
+            if (rest_[i].support >= 0) best = std::min(best, t + leaveFaceTime(i));
+            for (int j = i + 1; j < n; ++j) {
+                if (!pairMatters(i, j) || rest_[i].support == j || rest_[j].support == i) continue;
+                const Vec2 ai = accelerationOf(i), aj = accelerationOf(j);
+                const double horizon = std::min({end - t, best - t, escapeTime(bodies_[i], ai, bodies_[j], aj)});
+                if (!(horizon > 0) && separation(bodies_[i], bodies_[j]) > toi_.tolerance) continue;
+                if (auto hit = timeOfImpact(bodies_[i], ai, bodies_[j], aj, std::max(horizon, 0.0), toi_))
+                    best = std::min(best, t + *hit);
+            }
+        }
+        return best;
+    }
+
+    // When the centre of a resting body passes the end of its supporting face.
+    double leaveFaceTime(int i) const {
+        const Rest& r = rest_[i];
+        const Body& s = bodies_[r.support];
+        const Vec2 tangent = perp(r.normal);
+        const Vec2 h = std::get<Box>(s.shape).halfExtents();
+        // Half-length of the face along `tangent`, in the support's frame.
+        const Vec2 tl = rotate(tangent, -s.angle);
+        const double half = std::abs(tl.x()) * h.x() + std::abs(tl.y()) * h.y();
+        const Body& b = bodies_[i];
+        const double s0 = (b.position - s.position).dot(tangent);
+        const double v = b.velocity.dot(tangent), a = accelerationOf(i).dot(tangent);
+        double first = kInf;
+        for (double bound : {-half, half}) {
+            // a t^2/2 + v t + (s0 - bound) = 0, smallest positive root.
+            const double c = s0 - bound;
+            if (a == 0) {
+                if (v != 0 && -c / v > 0) first = std::min(first, -c / v);
+                continue;
+            }
+            const double disc = v * v - 2.0 * a * c;
+            if (disc < 0) continue;
+            const double q = -(v + std::copysign(std::sqrt(disc), v));
+            for (double root : {q / a, q != 0 ? 2.0 * c / q : kInf})
+                if (root > 0) first = std::min(first, root);
+        }
+        return first;
+    }
+
+    void advanceAll(double dt) {
+        for (size_t i = 0; i < bodies_.size(); ++i) bodies_[i] = advanced(bodies_[i], accelerationOf(int(i)), dt);
+    }
+
+    // Largest approach speed over the manifold's points (> 0: approaching).
+    double approachSpeed(int i, int j, const Manifold& m) const {
+        double best = -kInf;
+        for (int k = 0; k < m.pointCount; ++k) {
+            PointTrace pt;
+            pt.point = m.points[k].point;
+            measurePoint(pt, bodies_[i], bodies_[j], m.normal, true);
+            best = std::max(best, pt.vn);
+        }
+        return best;
+    }
+
+    // Can body `mover` rest on static `support` with this contact? Returns the face normal.
+    std::optional<Vec2> restingNormal(int mover, int support, const Manifold& m, bool supportIsBody1) const {
+        if (!result_.models.gravity || !bodies_[support].isStatic || bodies_[mover].isStatic) return std::nullopt;
+        const bool faceOfSupport = supportIsBody1 ? m.faceNormalOfBody1 : m.faceNormalOfBody2;
+        const bool flat = isCircle(bodies_[mover].shape) || m.pointCount == 2;
+        if (!faceOfSupport || !flat) return std::nullopt;
+        const Vec2 n = supportIsBody1 ? m.normal : Vec2(-m.normal);
+        if (!(settings_.gravity.dot(n) < 0)) return std::nullopt;  // gravity must press it on
+        return n;
+    }
+
+    // Phase: resolve every approaching contact at this instant (see simulate() in world.hpp).
+    void resolveContactsAt(double t) {
+        const int n = int(bodies_.size());
+        const int limit = 10000 * std::max(1, n);
+        for (int iter = 0;; ++iter) {
+            if (iter > limit) return stall(t, "simultaneous collisions did not finish");
+            int bi = -1, bj = -1;
+            double bestSpeed = result_.velocityTolerance;
+            Manifold best;
+            for (int i = 0; i < n; ++i)
+                for (int j = i + 1; j < n; ++j) {
+                    if (!pairMatters(i, j)) continue;
+                    const Manifold m = collide(bodies_[i], bodies_[j], toi_.tolerance);
+                    if (m.pointCount == 0 || m.separation > toi_.tolerance) continue;
+                    const double speed = approachSpeed(i, j, m);
+                    if (speed > bestSpeed) bestSpeed = speed, bi = i, bj = j, best = m;
+                }
+            if (bi < 0) return;
+            ResponseSettings rs;
+            rs.restitution = settings_.restitution;
+            rs.friction = settings_.friction;
+            rs.models = result_.models;
+            // A rebound that would not rise above the touching tolerance is resting contact.
+            const bool staticFirst = bodies_[bi].isStatic;
+            const int mover = staticFirst ? bj : bi, support = staticFirst ? bi : bj;
+            if (auto face = restingNormal(mover, support, best, staticFirst)) {
+                const double press = -settings_.gravity.dot(*face);
+                const double rebound = settings_.restitution * bestSpeed;
+                rs.restingContact = rebound * rebound / (2.0 * press) <= toi_.tolerance;
+            }
+            CollisionRecord rec = resolveCollision(bodies_[bi], bodies_[bj], best, rs);
+            rec.time = t;
+            rec.body1 = bi;
+            rec.body2 = bj;
+            result_.collisions.push_back(rec);
+        }
+    }
+
+    // Phase: which bodies rest on a static face (touching, not moving along its normal,
+    // pressed on by gravity), and which have left theirs.
+    void updateRests() {
+        if (!result_.models.gravity) return;
+        const int n = int(bodies_.size());
+        for (int i = 0; i < n; ++i) {
+            rest_[i] = Rest{};
+            if (bodies_[i].isStatic) continue;
+            for (int s = 0; s < n; ++s) {
+                if (!bodies_[s].isStatic) continue;
+                const bool supportIsBody1 = s < i;
+                const Body& b1 = bodies_[std::min(i, s)];
+                const Body& b2 = bodies_[std::max(i, s)];
+                const Manifold m = collide(b1, b2, toi_.tolerance);
+                if (m.pointCount == 0 || m.separation > toi_.tolerance) continue;
+                const auto face = restingNormal(i, s, m, supportIsBody1);
+                if (!face) continue;
+                const double speed = std::abs(approachSpeed(std::min(i, s), std::max(i, s), m));
+                if (speed > result_.velocityTolerance) continue;
+                settle(i, s, *face, m.separation);
+                break;
+            }
+        }
+    }
+
+    // Put a body exactly into resting contact: no normal velocity, no spin for a flat box,
+    // and no gap (the correction is below the touching tolerance).
+    void settle(int i, int support, const Vec2& n, double gap) {
+        Body& b = bodies_[i];
+        b.velocity -= b.velocity.dot(n) * n;
+        if (isBox(b.shape)) b.angularVelocity = 0.0;
+        b.position -= gap * n;
+        rest_[i] = Rest{support, n};
+    }
+
+    void pushKeyframe(double t) {
+        Keyframe k;
+        k.time = t;
+        k.bodies = bodies_;
+        for (size_t i = 0; i < bodies_.size(); ++i) {
+            k.accel.push_back(accelerationOf(int(i)));
+            k.restingOn.push_back(rest_[i].support);
+        }
+        result_.keyframes.push_back(std::move(k));
+    }
+
+    void stall(double t, const std::string& what) {
+        result_.stop = StopReason::Stalled;
+        result_.problem = what + " at t = " + std::to_string(t) + " s";
+    }
+
+    std::vector<Body> bodies_;
+    WorldSettings settings_;
+    std::vector<Rest> rest_;
+    ToiSettings toi_;
+    SimulationResult result_;
+};
+
+}  // namespace
+
+SimulationResult simulate(const std::vector<Body>& bodies, const WorldSettings& settings) {
+    return EventSimulation(bodies, settings).run();
+}
+
+std::vector<Body> stateAt(const SimulationResult& result, double t) {
+    const auto& ks = result.keyframes;
+    auto it = std::upper_bound(ks.begin(), ks.end(), t, [](double x, const Keyframe& k) { return x < k.time; });
+    const Keyframe& k = (it == ks.begin()) ? ks.front() : *std::prev(it);
+    std::vector<Body> out;
+    for (size_t i = 0; i < k.bodies.size(); ++i) out.push_back(advanced(k.bodies[i], k.accel[i], t - k.time));
+    return out;
+}
+
+}  // namespace impulse

@@ -1,0 +1,81 @@
+// Event-driven simulation: from collision to collision, each at its exact time.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "body.hpp"
+#include "models.hpp"
+#include "trace.hpp"
+
+namespace impulse {
+
+struct WorldSettings {
+    Vec2 gravity = Vec2::Zero();     // m/s^2, acts on every moving body
+    double restitution = 1.0;        // e of every collision
+    double friction = 0.0;           // Coulomb mu; 0 = frictionless (the friction code never runs)
+    std::optional<double> duration;  // s; without it the run stops after the first collision
+    int maxEvents = 100000;          // guard against a scene that never settles
+};
+
+// The state of every body just after an event; between events motion is ballistic, so any
+// instant follows exactly from the keyframe before it (see stateAt).
+struct Keyframe {
+    double time = 0;
+    std::vector<Body> bodies;
+    std::vector<Vec2> accel;     // acceleration of each body until the next keyframe
+    std::vector<int> restingOn;  // index of the static body each one rests on, or -1
+};
+
+enum class StopReason {
+    FirstCollision,   // no duration: stopped after the first collision (and simultaneous ones)
+    Duration,         // reached the lesson's duration
+    NoMoreCollisions, // nothing will ever collide again
+    Stalled,          // a contact kept recurring at one instant (see `problem`)
+    TooManyEvents,    // more than maxEvents events
+};
+
+struct SimulationResult {
+    Models models;
+    double sceneSize = 1;        // m, the length scale that sets the tolerances
+    double tolerance = 1e-9;     // m, touching tolerance (1e-9 of the scene size)
+    double velocityTolerance = 0;  // m/s, slower normal approach counts as not approaching
+    std::vector<CollisionRecord> collisions;  // in time order
+    std::vector<Keyframe> keyframes;          // first is t = 0, last is the end
+    StopReason stop = StopReason::NoMoreCollisions;
+    double endTime = 0;
+    std::string problem;         // for Stalled / TooManyEvents: what happened, where
+};
+
+// Which models the scene needs (see models.hpp).
+Models modelsFor(const std::vector<Body>& bodies, const WorldSettings& settings);
+
+// Diameter of the box that holds every body (at least 1e-300): the scale of the tolerances.
+double sceneSize(const std::vector<Body>& bodies);
+
+struct Overlap {
+    int body1, body2;
+    double depth;  // m, > 0
+};
+// Pairs that overlap by more than the touching tolerance.
+std::vector<Overlap> findOverlaps(const std::vector<Body>& bodies, double tolerance);
+
+// Runs the scene. Bodies must not overlap at the start (check with findOverlaps).
+//
+// Simultaneous collisions (several contacts approaching at one instant, e.g. a row of touching
+// balls) are resolved as a sequence of two-body impacts at that instant: the contact that
+// approaches fastest first (ties: lowest body indices), then every contact is measured again,
+// until none approaches. Newton's cradle then passes the impulse down the row.
+//
+// Resting contact: a moving body on a flat face of a static body, pressed onto it by gravity,
+// whose rebound would rise less than the touching tolerance, has e taken as 0 for that impact
+// (recorded as restingContact) and then rests: it slides along the face under the tangential
+// part of gravity until it reaches the face's end. The infinitely many bounces of a ball
+// bouncing to rest therefore end after finitely many events.
+SimulationResult simulate(const std::vector<Body>& bodies, const WorldSettings& settings);
+
+// Every body at time t (0 <= t <= endTime), from the keyframes.
+std::vector<Body> stateAt(const SimulationResult& result, double t);
+
+}  // namespace impulse

@@ -1,0 +1,29 @@
+include(doctest)
+
+add_executable(physics_tests
+  main.cpp
+  test_seed_exercises.cpp
+  test_closed_forms.cpp
+  test_collide.cpp
+  test_time_of_impact.cpp
+  test_events.cpp)
+target_link_libraries(physics_tests PRIVATE impulse_physics doctest::doctest)
+doctest_discover_tests(physics_tests)
+
+add_executable(lesson_tests
+  main.cpp
+  test_lessons.cpp
+  test_explain.cpp)
+target_link_libraries(lesson_tests PRIVATE impulse_explain doctest::doctest)
+target_compile_definitions(lesson_tests PRIVATE IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
+doctest_discover_tests(lesson_tests)
+
+# The command line, run as a user runs it: messages and exit codes.
+add_executable(cli_tests main.cpp test_cli.cpp)
+target_link_libraries(cli_tests PRIVATE doctest::doctest nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE
+  IMPULSE_EXE="$<TARGET_FILE:impulse>"
+  IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons"
+  IMPULSE_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
+add_dependencies(cli_tests impulse)
+doctest_discover_tests(cli_tests)

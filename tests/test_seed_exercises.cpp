@@ -1,0 +1,109 @@
+// Exercises 7.1 and 7.2 of the lecture sheet (shared/seeds/000_a4f74ff2485e62cb.txt).
+// Expected values are the sheet's (and its closed forms), not the solver's own output.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "physics/collide.hpp"
+#include "physics/collision_response.hpp"
+#include "physics/world.hpp"
+
+using namespace impulse;
+
+namespace {
+const double kDeg = M_PI / 180.0;
+
+std::vector<Body> exercise71() {
+    // Two 1 kg balls; ball 2 sits on the line of action at 30 degrees, touching ball 1.
+    const double r = 1.0;
+    return {makeDynamicBody(Circle{r}, 1.0, Vec2(0, 0), 0, Vec2(10, 0), 0),
+            makeDynamicBody(Circle{r}, 1.0, 2 * r * Vec2(std::cos(30 * kDeg), std::sin(30 * kDeg)), 0,
+                            Vec2::Zero(), 0)};
+}
+
+std::vector<Body> exercise72() {
+    // 2 x 2 boxes, 1 kg; box 2 turned 45 degrees, its corner on box 1's face at a quarter height.
+    const double s2 = std::sqrt(2.0);
+    return {makeDynamicBody(Box{2, 2}, 1.0, Vec2(0, 0), 0, Vec2(10, 0), 0),
+            makeDynamicBody(Box{2, 2}, 1.0, Vec2(1 + s2, -0.5), 45 * kDeg, Vec2(-5 * s2, 5 * s2), 5.0)};
+}
+}  // namespace
+
+TEST_CASE("exercise 7.1: oblique collision of two balls, both methods") {
+    WorldSettings ws;
+    ws.restitution = 0.5;
+    const SimulationResult res = simulate(exercise71(), ws);
+    REQUIRE(res.collisions.size() == 1);
+    const CollisionRecord& c = res.collisions[0];
+    CHECK(c.time == 0.0);
+    // n = (cos 30, sin 30), p = (-sin 30, cos 30).
+    CHECK(c.normal.x() == doctest::Approx(std::cos(30 * kDeg)).epsilon(1e-12));
+    CHECK(c.normal.y() == doctest::Approx(0.5).epsilon(1e-12));
+    CHECK(c.tangent.x() == doctest::Approx(-0.5).epsilon(1e-12));
+    // Sheet: j = -7.5 cos 30.
+    CHECK(c.impulse == doctest::Approx(-7.5 * std::cos(30 * kDeg)).epsilon(1e-12));
+    // Sheet: v1+ = (4.375, -3.248), v2+ = (5.625, 3.248); exactly 10 - 7.5 cos^2 30 etc.
+    const double v1x = 10 - 7.5 * 0.75, v1y = -7.5 * std::cos(30 * kDeg) * 0.5;
+    CHECK(c.after[0].velocity.x() == doctest::Approx(4.375).epsilon(1e-12));
+    CHECK(c.after[0].velocity.x() == doctest::Approx(v1x).epsilon(1e-12));
+    CHECK(c.after[0].velocity.y() == doctest::Approx(v1y).epsilon(1e-12));
+    CHECK(c.after[0].velocity.y() == doctest::Approx(-3.248).epsilon(1e-3));
+    CHECK(c.after[1].velocity.x() == doctest::Approx(5.625).epsilon(1e-12));
+    CHECK(c.after[1].velocity.y() == doctest::Approx(3.248).epsilon(1e-3));
+    // The first method: v1n- = 8.66, v1p- = -5, v1n+ = 2.165, v2n+ = 6.495, v2p+ = 0.
+    REQUIRE(c.localFrame.has_value());
+    CHECK(c.localFrame->v1n == doctest::Approx(10 * std::cos(30 * kDeg)));
+    CHECK(c.localFrame->v1p == doctest::Approx(-5.0));
+    CHECK(c.localFrame->v1nAfter == doctest::Approx(0.25 * 10 * std::cos(30 * kDeg)));
+    CHECK(c.localFrame->v2nAfter == doctest::Approx(0.75 * 10 * std::cos(30 * kDeg)));
+    CHECK(c.localFrame->v1pAfter == doctest::Approx(-5.0));
+    CHECK(c.localFrame->v2pAfter == 0.0);
+    CHECK(c.localFrame->maxDifference < 1e-12);
+    // Frictionless balls: no rotation or friction model ran.
+    CHECK_FALSE(c.models.rotation);
+    CHECK_FALSE(c.models.friction);
+    CHECK_FALSE(c.friction.has_value());
+    CHECK(c.points[0].angular1 == 0.0);
+    CHECK(c.audit.conserved);
+}
+
+TEST_CASE("exercise 7.2: spinning box hits a box at a corner") {
+    WorldSettings ws;
+    ws.restitution = 0.5;
+    const SimulationResult res = simulate(exercise72(), ws);
+    REQUIRE(res.collisions.size() == 1);
+    const CollisionRecord& c = res.collisions[0];
+    REQUIRE(c.pointCount == 1);
+    const PointTrace& pt = c.points[0];
+    const double s2 = std::sqrt(2.0);
+    CHECK(c.normal.x() == doctest::Approx(1.0));
+    CHECK(std::abs(c.normal.y()) < 1e-12);
+    // Sheet data: r1 = (1, -0.5), r2 = (-sqrt 2, 0).
+    CHECK(pt.r1.x() == doctest::Approx(1.0));
+    CHECK(pt.r1.y() == doctest::Approx(-0.5));
+    CHECK(pt.r2.x() == doctest::Approx(-s2));
+    CHECK(std::abs(pt.r2.y()) < 1e-9);
+    // vp1 = (10, 0), vp2 = (-5 sqrt 2, 0).
+    CHECK(pt.vp1.x() == doctest::Approx(10.0));
+    CHECK(pt.vp2.x() == doctest::Approx(-5 * s2));
+    CHECK(std::abs(pt.vp2.y()) < 1e-9);
+    // Numerator -(1 + 0.5)(10 + 5 sqrt 2) = -25.6; denominator terms 1, 1, 3/8, 0.
+    CHECK(pt.numerator == doctest::Approx(-1.5 * (10 + 5 * s2)));
+    CHECK(pt.invMass1 == 1.0);
+    CHECK(pt.invMass2 == 1.0);
+    CHECK(pt.angular1 == doctest::Approx(3.0 / 8.0));
+    CHECK(std::abs(pt.angular2) < 1e-12);
+    // Sheet: j = -10.78, v1 = (-0.78, 0), w1 = -8.09, v2 = (3.71, 7.07), w2 = 5.
+    const double j = -1.5 * (10 + 5 * s2) / (2 + 3.0 / 8.0);
+    CHECK(c.impulse == doctest::Approx(j).epsilon(1e-12));
+    CHECK(c.impulse == doctest::Approx(-10.78).epsilon(1e-3));
+    CHECK(c.after[0].velocity.x() == doctest::Approx(-0.78).epsilon(3e-3));
+    CHECK(std::abs(c.after[0].velocity.y()) < 1e-12);
+    CHECK(c.after[0].angularVelocity == doctest::Approx(-8.09).epsilon(1e-3));
+    CHECK(c.after[0].angularVelocity == doctest::Approx(1.5 * 0.5 * j).epsilon(1e-12));  // (r1 x n) j / I1
+    CHECK(c.after[1].velocity.x() == doctest::Approx(3.71).epsilon(1e-3));
+    CHECK(c.after[1].velocity.y() == doctest::Approx(7.07).epsilon(1e-3));
+    CHECK(c.after[1].angularVelocity == doctest::Approx(5.0).epsilon(1e-12));
+    CHECK(c.models.rotation);
+    CHECK(c.audit.conserved);
+}
