@@ -1,1 +1,164 @@
+// The bundled lessons, loaded and solved as a user runs them. Expected values come from the
+// sheet or from closed forms written next to each check, never from the program's output.
 #include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "lesson/lesson.hpp"
+
+using namespace impulse;
+
+namespace {
+const std::string kDir = IMPULSE_LESSONS_DIR;
+const double kG = 9.81;
+
+SimulationResult solveFile(const std::string& name, Lesson* out = nullptr) {
+    const Lesson lesson = loadLesson(kDir + "/" + name);
+    if (out) *out = lesson;
+    return solveLesson(lesson);
+}
+}  // namespace
+
+TEST_CASE("every bundled lesson loads, solves and passes its conservation audit") {
+    int count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
+        if (entry.path().extension() != ".toml") continue;
+        ++count;
+        CAPTURE(entry.path().string());
+        const Lesson lesson = loadLesson(entry.path().string());
+        const SimulationResult r = solveLesson(lesson);
+        CHECK(!r.collisions.empty());
+        for (const auto& c : r.collisions) CHECK(c.audit.conserved);
+    }
+    CHECK(count >= 6);
+}
+
+TEST_CASE("lesson 7.1 reproduces the sheet") {
+    Lesson lesson;
+    const SimulationResult r = solveFile("7.1-oblique-balls.toml", &lesson);
+    REQUIRE(r.collisions.size() == 1);
+    const auto& c = r.collisions[0];
+    CHECK(lesson.names[c.body1] == "ball 1");
+    CHECK(c.after[0].velocity.x() == doctest::Approx(4.375).epsilon(1e-9));
+    CHECK(c.after[0].velocity.y() == doctest::Approx(-3.2476).epsilon(1e-4));
+    CHECK(c.after[1].velocity.x() == doctest::Approx(5.625).epsilon(1e-9));
+    CHECK(c.after[1].velocity.y() == doctest::Approx(3.2476).epsilon(1e-4));
+    REQUIRE(c.localFrame);
+    CHECK(c.localFrame->v1After.y() == doctest::Approx(-3.2476).epsilon(1e-4));
+    CHECK(c.localFrame->v2After.x() == doctest::Approx(5.625).epsilon(1e-9));
+    CHECK(!r.models.rotation);
+    CHECK(!r.models.gravity);
+    CHECK(!r.models.friction);
+    CHECK(!r.models.staticBodies);
+}
+
+TEST_CASE("lesson 7.2 reproduces the sheet") {
+    const SimulationResult r = solveFile("7.2-spinning-boxes.toml");
+    REQUIRE(r.collisions.size() == 1);
+    const auto& c = r.collisions[0];
+    CHECK(c.impulse == doctest::Approx(-10.78).epsilon(1e-3));
+    CHECK(c.after[0].velocity.x() == doctest::Approx(-0.78).epsilon(3e-3));
+    CHECK(std::abs(c.after[0].velocity.y()) < 1e-9);
+    CHECK(c.after[0].angularVelocity == doctest::Approx(-8.09).epsilon(1e-3));
+    CHECK(c.after[1].velocity.x() == doctest::Approx(3.71).epsilon(1e-3));
+    CHECK(c.after[1].velocity.y() == doctest::Approx(7.07).epsilon(1e-3));
+    CHECK(c.after[1].angularVelocity == doctest::Approx(5.0).epsilon(1e-9));
+    CHECK(c.points[0].angular1 == doctest::Approx(3.0 / 8.0).epsilon(1e-9));
+    CHECK(r.models.rotation);
+}
+
+TEST_CASE("head-on elastic lesson: time of impact and the 1D closed form") {
+    // m1 = 2 at 2 m/s, m2 = 1 at -1 m/s, e = 1; surfaces 1 m apart closing at 3 m/s.
+    const SimulationResult r = solveFile("head-on-elastic.toml");
+    REQUIRE(r.collisions.size() == 1);
+    const auto& c = r.collisions[0];
+    CHECK(c.time == doctest::Approx(1.0 / 3.0).epsilon(1e-13));
+    // v1' = ((m1 - e m2) v1 + (1 + e) m2 v2) / (m1 + m2) = (2 - 2) / 3 = 0
+    CHECK(std::abs(c.after[0].velocity.x()) < 1e-12);
+    // v2' = ((m2 - e m1) v2 + (1 + e) m1 v1) / (m1 + m2) = (1 + 8) / 3 = 3
+    CHECK(c.after[1].velocity.x() == doctest::Approx(3.0).epsilon(1e-12));
+    CHECK(std::abs(c.audit.energyLost) < 1e-12);
+}
+
+TEST_CASE("inelastic lesson: common velocity and the energy lost") {
+    // 1 kg at 6 m/s into 2 kg at rest, e = 0: v = 6 / 3 = 2 m/s; loss = mu vrel^2 / 2 = (2/3) 36 / 2 = 12 J.
+    const SimulationResult r = solveFile("head-on-inelastic.toml");
+    REQUIRE(r.collisions.size() == 1);
+    const auto& c = r.collisions[0];
+    CHECK(c.after[0].velocity.x() == doctest::Approx(2.0).epsilon(1e-12));
+    CHECK(c.after[1].velocity.x() == doctest::Approx(2.0).epsilon(1e-12));
+    CHECK(c.audit.energyLost == doctest::Approx(12.0).epsilon(1e-12));
+}
+
+TEST_CASE("ball on a wall: the normal component reverses, scaled by e") {
+    // 8 m/s at 30 degrees; wall face at x = 0.4, ball radius 0.2 from x = -1: gap 1.2 m at 8 cos 30.
+    const SimulationResult r = solveFile("ball-on-wall.toml");
+    REQUIRE(r.collisions.size() == 1);
+    const auto& c = r.collisions[0];
+    const double vx = 8 * std::cos(M_PI / 6);
+    CHECK(c.time == doctest::Approx(1.2 / vx).epsilon(1e-12));
+    CHECK(c.after[0].velocity.x() == doctest::Approx(-0.8 * vx).epsilon(1e-12));
+    CHECK(c.after[0].velocity.y() == doctest::Approx(4.0).epsilon(1e-12));
+    CHECK(r.models.staticBodies);
+    CHECK(!r.models.rotation);  // a static box never turns; a frictionless ball's arm lies along n
+}
+
+TEST_CASE("dropped ball: first impact, bounce heights e^2n h0, and rest in finite time") {
+    // Dropped from h0 = 2 m with e = 0.5: first impact at t0 = sqrt(2 h0 / g) with v0 = sqrt(2 g h0);
+    // every bounce leaves at e times the arrival speed; all bounces end at t0 (1 + 2e/(1-e)) = 3 t0.
+    const SimulationResult r = solveFile("ball-dropped-on-floor.toml");
+    const double h0 = 2.0, e = 0.5, t0 = std::sqrt(2 * h0 / kG);
+    REQUIRE(r.collisions.size() > 5);
+    CHECK(r.collisions[0].time == doctest::Approx(t0).epsilon(1e-12));
+    CHECK(r.collisions[0].before[0].velocity.y() == doctest::Approx(-std::sqrt(2 * kG * h0)).epsilon(1e-12));
+    for (int n = 1; n <= 5; ++n) {
+        const double v = r.collisions[n - 1].after[0].velocity.y();
+        CHECK(v * v / (2 * kG) == doctest::Approx(std::pow(e, 2 * n) * h0).epsilon(1e-9));
+    }
+    const auto& last = r.collisions.back();
+    CHECK(last.restingContact);
+    // Bounces whose rebound would rise less than the touching tolerance (1e-9 of the ~4.5 m scene,
+    // a rebound below ~3e-4 m/s) are resting contact: the cut tail would take < 2 v / (g (1 - e)) ~ 1.2e-4 s.
+    CHECK(last.time <= 3 * t0);
+    CHECK(last.time >= 3 * t0 - 1.3e-4);
+    CHECK(r.endTime == doctest::Approx(4.0));
+    const Keyframe& end = r.keyframes.back();
+    CHECK(end.restingOn[0] == 1);
+    CHECK(end.bodies[0].position.y() == doctest::Approx(0.1).epsilon(1e-9));  // resting on the floor top
+    CHECK(end.bodies[0].velocity.norm() < 1e-9);
+}
+
+TEST_CASE("off-centre hit: the box moves and spins as the formula says") {
+    // r2 = (-0.5, 0.3), n = (1, 0): r2 x n = -0.3, I2 = 2 (1 + 1) / 12 = 1/3, angular term 0.09 * 3 = 0.27.
+    // j = -(1 + 0.6) 5 / (1 + 1/2 + 0.27); the ball meets the face (x = -0.5) after 1.3 m at 5 m/s.
+    const SimulationResult r = solveFile("off-centre-hit.toml");
+    REQUIRE(r.collisions.size() == 1);
+    const auto& c = r.collisions[0];
+    const double j = -1.6 * 5 / (1.5 + 0.27);
+    CHECK(c.time == doctest::Approx(1.3 / 5).epsilon(1e-12));
+    CHECK(c.impulse == doctest::Approx(j).epsilon(1e-12));
+    CHECK(c.after[0].velocity.x() == doctest::Approx(5 + j).epsilon(1e-12));
+    CHECK(c.after[1].velocity.x() == doctest::Approx(-j / 2).epsilon(1e-12));
+    CHECK(c.after[1].angularVelocity == doctest::Approx(-3 * (-0.3) * j).epsilon(1e-12));  // -I2^-1 (r2 x n) j
+}
+
+TEST_CASE("Newton's cradle: the last ball leaves with the first one's speed") {
+    const SimulationResult r = solveFile("newtons-cradle.toml");
+    REQUIRE(r.collisions.size() == 3);
+    const auto& end = r.keyframes.back().bodies;
+    for (int i = 0; i < 3; ++i) CHECK(std::abs(end[i].velocity.x()) < 1e-12);
+    CHECK(end[3].velocity.x() == doctest::Approx(2.0).epsilon(1e-12));
+    for (size_t k = 1; k < r.collisions.size(); ++k) CHECK(r.collisions[k].time > r.collisions[k - 1].time);
+}
+
+TEST_CASE("the same lesson gives the same bits") {
+    const SimulationResult a = solveFile("ball-dropped-on-floor.toml");
+    const SimulationResult b = solveFile("ball-dropped-on-floor.toml");
+    REQUIRE(a.collisions.size() == b.collisions.size());
+    for (size_t k = 0; k < a.collisions.size(); ++k) {
+        CHECK(a.collisions[k].time == b.collisions[k].time);
+        CHECK(a.collisions[k].after[0].velocity == b.collisions[k].after[0].velocity);
+    }
+    CHECK(a.keyframes.back().bodies[0].position == b.keyframes.back().bodies[0].position);
+}

@@ -5,8 +5,8 @@ namespace impulse {
 
 struct Models {
     bool gravity = false;       // constant acceleration of every moving body
-    bool rotation = false;      // spin and moment-of-inertia terms (needed as soon as a box
-                                // is present, or friction can spin a ball)
+    bool rotation = false;      // spin and moment-of-inertia terms (needed for a moving box,
+                                // or when friction can spin a ball)
     bool friction = false;      // Coulomb friction at contacts, with sticking
     bool staticBodies = false;  // bodies of infinite mass (walls, floors)
 };

@@ -21,7 +21,11 @@ Models modelsFor(const std::vector<Body>& bodies, const WorldSettings& settings)
     const bool anyMoving = std::any_of(bodies.begin(), bodies.end(), [](const Body& b) { return !b.isStatic; });
     m.gravity = anyMoving && settings.gravity != Vec2::Zero();
     m.friction = settings.friction > 0;
-    m.rotation = m.friction || std::any_of(bodies.begin(), bodies.end(), [](const Body& b) { return isBox(b.shape); });
+    // A frictionless ball's arm lies along n (no torque), and a static box never turns: rotation is
+    // needed only for a moving box, or when friction can spin a ball.
+    m.rotation = anyMoving && (m.friction || std::any_of(bodies.begin(), bodies.end(), [](const Body& b) {
+                                   return !b.isStatic && isBox(b.shape);
+                               }));
     m.staticBodies = std::any_of(bodies.begin(), bodies.end(), [](const Body& b) { return b.isStatic; });
     return m;
 }

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian packages impulse needs (only those missing), then configures and builds
+# it in ./build (Release). Safe to run again: it installs nothing that is already there.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  cmake g++ make pkg-config   # the toolchain
+  libeigen3-dev               # vector maths in the physics core
+  libtomlplusplus-dev         # lesson files
+  libcli11-dev                # the command line
+  nlohmann-json3-dev          # --json output
+  doctest-dev                 # the tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
