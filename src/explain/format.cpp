@@ -12,7 +12,12 @@ std::string num(double x) {
     return buf;
 }
 
-std::string vec(const Vec2& v) { return "(" + num(v.x()) + ", " + num(v.y()) + ")"; }
+std::string vec(const Vec2& v) {
+    // Appended piece by piece: operator+ chains here trip GCC 12's false -Wrestrict (PR 105329).
+    std::string s = "(";
+    s.append(num(v.x())).append(", ").append(num(v.y())).append(")");
+    return s;
+}
 
 std::string num(double x, const std::string& unit) { return num(x) + " " + unit; }
 

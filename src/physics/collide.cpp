@@ -130,8 +130,10 @@ Manifold collideBoxes(const Body& a, const Body& b, double tolerance) {
         const bool cornerOfB = (c2[i].isIncidentCorner != refIsB);
         p.feature = cornerOfB ? ContactFeature::CornerOfBody2 : ContactFeature::CornerOfBody1;
     }
-    m.faceNormalOfBody1 = !refIsB;
-    m.faceNormalOfBody2 = refIsB;
+    // Face on face (two points): the incident face lies along the reference face, so the normal
+    // is a face normal of both bodies.
+    m.faceNormalOfBody1 = !refIsB || m.pointCount == 2;
+    m.faceNormalOfBody2 = refIsB || m.pointCount == 2;
     return m;
 }
 

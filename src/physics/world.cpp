@@ -7,6 +7,7 @@
 #include "collide.hpp"
 #include "collision_response.hpp"
 #include "motion.hpp"
+#include "pivot_contact.hpp"
 #include "restitution_impulse.hpp"
 #include "time_of_impact.hpp"
 
@@ -53,11 +54,16 @@ std::vector<Overlap> findOverlaps(const std::vector<Body>& bodies, double tolera
 
 namespace {
 
-// A body resting on a flat face of a static body.
+// A body resting on a flat face of a static body: flat on it, or a box pivoting on one corner.
 struct Rest {
     int support = -1;
     Vec2 normal = Vec2::Zero();  // unit, out of the support's face, toward the resting body
+    std::optional<PivotContact> pivot;
 };
+
+// Longest stretch of a pivot phase between keyframes: other pairs' times of impact treat the
+// pivoting box as moving with its current acceleration over at most this long.
+constexpr double kPivotChunk = 1.0 / 240.0;
 
 class EventSimulation {
 public:
@@ -117,6 +123,7 @@ private:
         if (b.isStatic || !result_.models.gravity) return Vec2::Zero();
         const Vec2 g = settings_.gravity;
         if (rest_[i].support < 0) return g;
+        if (rest_[i].pivot) return pivotAcceleration(b, *rest_[i].pivot, g);
         const Vec2& n = rest_[i].normal;
         return g - g.dot(n) * n;  // the face carries the normal part of gravity
     }
@@ -128,7 +135,10 @@ private:
         double best = kInf;
         const int n = int(bodies_.size());
         for (int i = 0; i < n; ++i) {
-            if (rest_[i].support >= 0) best = std::min(best, t + leaveFaceTime(i));
+            if (rest_[i].pivot)
+                best = std::min(best, t + pivotEnd(bodies_[i], *rest_[i].pivot, settings_.gravity,
+                                                   std::min(kPivotChunk, end - t)).dt);
+            else if (rest_[i].support >= 0) best = std::min(best, t + leaveFaceTime(i));
             for (int j = i + 1; j < n; ++j) {
                 if (!pairMatters(i, j) || rest_[i].support == j || rest_[j].support == i) continue;
                 const Vec2 ai = accelerationOf(i), aj = accelerationOf(j);
@@ -171,7 +181,9 @@ private:
     }
 
     void advanceAll(double dt) {
-        for (size_t i = 0; i < bodies_.size(); ++i) bodies_[i] = advanced(bodies_[i], accelerationOf(int(i)), dt);
+        for (size_t i = 0; i < bodies_.size(); ++i)
+            bodies_[i] = rest_[i].pivot ? advancedOnPivot(bodies_[i], *rest_[i].pivot, settings_.gravity, dt)
+                                        : advanced(bodies_[i], accelerationOf(int(i)), dt);
     }
 
     // Largest approach speed over the manifold's points (> 0: approaching).
@@ -186,15 +198,49 @@ private:
         return best;
     }
 
-    // Can body `mover` rest on static `support` with this contact? Returns the face normal.
-    std::optional<Vec2> restingNormal(int mover, int support, const Manifold& m, bool supportIsBody1) const {
+    // Is this contact of `mover` on a flat face of static `support`, with gravity pressing it on?
+    // Returns the face normal (out of the support).
+    std::optional<Vec2> supportFace(int mover, int support, const Manifold& m, bool supportIsBody1) const {
         if (!result_.models.gravity || !bodies_[support].isStatic || bodies_[mover].isStatic) return std::nullopt;
         const bool faceOfSupport = supportIsBody1 ? m.faceNormalOfBody1 : m.faceNormalOfBody2;
-        const bool flat = isCircle(bodies_[mover].shape) || m.pointCount == 2;
-        if (!faceOfSupport || !flat) return std::nullopt;
+        if (!faceOfSupport) return std::nullopt;
         const Vec2 n = supportIsBody1 ? m.normal : Vec2(-m.normal);
-        if (!(settings_.gravity.dot(n) < 0)) return std::nullopt;  // gravity must press it on
+        if (!(settings_.gravity.dot(n) < 0)) return std::nullopt;
         return n;
+    }
+
+    // Flat on the face: a ball (its normal passes through the centre) or a box face on the face.
+    bool isFlat(int mover, const Manifold& m) const { return isCircle(bodies_[mover].shape) || m.pointCount == 2; }
+
+    // The pivot of box `mover` on its corner nearest `point`, on the face of `support` with normal n.
+    PivotContact pivotFor(int mover, int support, const Vec2& point, const Vec2& n) const {
+        const Body& b = bodies_[mover];
+        const Vec2 h = std::get<Box>(b.shape).halfExtents();
+        PivotContact p;
+        p.normal = n;
+        double best = INFINITY;
+        for (const Vec2& c : {Vec2(-h.x(), -h.y()), Vec2(h.x(), -h.y()), Vec2(h.x(), h.y()), Vec2(-h.x(), h.y())}) {
+            const double d = (b.toWorld(c) - point).norm();
+            if (d < best) best = d, p.localCorner = c;
+        }
+        // The support's face line, from its own geometry: N . x = N . centre + half-extent along N.
+        const Body& s = bodies_[support];
+        const Vec2 hs = std::get<Box>(s.shape).halfExtents();
+        const Vec2 nl = rotate(n, -s.angle);
+        p.faceOffset = s.position.dot(n) + std::abs(nl.x()) * hs.x() + std::abs(nl.y()) * hs.y();
+        return p;
+    }
+
+    // Normal velocity of each contact point (> 0 approaching), body order as in the manifold.
+    std::array<double, 2> normalSpeeds(int i, int j, const Manifold& m) const {
+        std::array<double, 2> out{0, 0};
+        for (int k = 0; k < m.pointCount; ++k) {
+            PointTrace pt;
+            pt.point = m.points[k].point;
+            measurePoint(pt, bodies_[i], bodies_[j], m.normal, true);
+            out[k] = pt.vn;
+        }
+        return out;
     }
 
     // Phase: resolve every approaching contact at this instant (see simulate() in world.hpp).
@@ -222,10 +268,17 @@ private:
             // A rebound that would not rise above the touching tolerance is resting contact.
             const bool staticFirst = bodies_[bi].isStatic;
             const int mover = staticFirst ? bj : bi, support = staticFirst ? bi : bj;
-            if (auto face = restingNormal(mover, support, best, staticFirst)) {
-                const double press = -settings_.gravity.dot(*face);
+            if (auto face = supportFace(mover, support, best, staticFirst)) {
+                // How hard the contact point is pressed back onto the face in free flight: gravity,
+                // less the centripetal pull of a spinning box's corner (a_corner = g - w^2 r).
+                double press = -settings_.gravity.dot(*face);
+                if (!isFlat(mover, best)) {
+                    const Vec2 r = best.points[0].point - bodies_[mover].position;
+                    const double w = bodies_[mover].angularVelocity;
+                    press += w * w * r.dot(*face);
+                }
                 const double rebound = settings_.restitution * bestSpeed;
-                rs.restingContact = rebound * rebound / (2.0 * press) <= toi_.tolerance;
+                rs.restingContact = press > 0 && rebound * rebound / (2.0 * press) <= toi_.tolerance;
             }
             CollisionRecord rec = resolveCollision(bodies_[bi], bodies_[bj], best, rs);
             rec.time = t;
@@ -250,11 +303,25 @@ private:
                 const Body& b2 = bodies_[std::max(i, s)];
                 const Manifold m = collide(b1, b2, toi_.tolerance);
                 if (m.pointCount == 0 || m.separation > toi_.tolerance) continue;
-                const auto face = restingNormal(i, s, m, supportIsBody1);
+                const auto face = supportFace(i, s, m, supportIsBody1);
                 if (!face) continue;
-                const double speed = std::abs(approachSpeed(std::min(i, s), std::max(i, s), m));
-                if (speed > result_.velocityTolerance) continue;
-                settle(i, s, *face, m.separation);
+                const auto vn = normalSpeeds(std::min(i, s), std::max(i, s), m);
+                const double tol = result_.velocityTolerance;
+                int still = 0, stillPoint = -1;
+                for (int k = 0; k < m.pointCount; ++k)
+                    if (std::abs(vn[k]) <= tol) ++still, stillPoint = k;
+                if (isFlat(i, m) && still == m.pointCount) {
+                    settle(i, s, *face, m.separation);
+                    break;
+                }
+                // A box with one corner held on the face (the other point, if any, leaving it):
+                // it pivots there while the face pushes (force > 0).
+                if (!isBox(bodies_[i].shape) || still != 1) continue;
+                if (m.pointCount == 2 && !(vn[1 - stillPoint] < -tol)) continue;
+                const PivotContact pivot = pivotFor(i, s, m.points[stillPoint].point, *face);
+                if (pivotForce(bodies_[i], pivot, settings_.gravity) <= 0) continue;
+                bodies_[i] = placedOnPivot(bodies_[i], pivot);
+                rest_[i] = Rest{s, *face, pivot};
                 break;
             }
         }
@@ -267,7 +334,7 @@ private:
         b.velocity -= b.velocity.dot(n) * n;
         if (isBox(b.shape)) b.angularVelocity = 0.0;
         b.position -= gap * n;
-        rest_[i] = Rest{support, n};
+        rest_[i] = Rest{support, n, std::nullopt};
     }
 
     void pushKeyframe(double t) {
