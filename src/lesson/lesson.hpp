@@ -20,6 +20,7 @@ struct Lesson {
     std::vector<std::string> names;   // one per body, unique
     std::vector<Body> bodies;         // SI units, radians
     std::vector<SourceLocation> bodyLocations;  // the [[body]] header of each
+    SourceLocation durationAt;        // where `duration` is set (line 0 if it is not)
 };
 
 // Reads and checks a lesson file. Throws LessonError, naming file, line, column and key, for

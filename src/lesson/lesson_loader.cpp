@@ -232,6 +232,7 @@ Lesson parseLesson(const std::string& text, const std::string& path) {
     if (auto d = top.number("duration", "s")) {
         if (*d <= 0) top.fail(top.node("duration"), "duration", "must be greater than 0 s, found " + show(*d));
         lesson.settings.duration = *d;
+        lesson.durationAt = where(*top.node("duration"));
     }
 
     const toml::node* bodiesNode = root.get("body");
@@ -274,16 +275,22 @@ Lesson loadLesson(const std::string& path) { return parseLesson(readFile(path), 
 
 SimulationResult solveLesson(const Lesson& lesson) {
     SimulationResult result = simulate(lesson.bodies, lesson.settings);
-    if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents)
-        throw LessonError(lesson.path, {}, "",
-                          "the event-driven solver cannot continue: " + result.problem +
-                              (lesson.settings.duration ? " (try a shorter 'duration')" : ""));
+    if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents) {
+        std::string msg = "the event-driven solver cannot continue: " + result.problem;
+        if (result.problemBodies[0] >= 0)
+            msg += ", between \"" + lesson.names[result.problemBodies[0]] + "\" and \"" +
+                   lesson.names[result.problemBodies[1]] + "\"";
+        msg += ". Sustained contact is modelled only against static bodies (resting, sliding, or a box "
+               "pivoting on a corner); a stack of moving bodies would need contact forces";
+        if (lesson.settings.duration) msg += " (a shorter 'duration' may end the lesson before this)";
+        throw LessonError(lesson.path, lesson.durationAt, lesson.settings.duration ? "duration" : "", msg);
+    }
     if (result.collisions.empty()) {
         std::string msg = "nothing ever collides in this lesson";
         if (lesson.settings.duration)
             msg += " within its duration of " + show(*lesson.settings.duration) + " s";
         msg += ": check the bodies' positions and velocities";
-        throw LessonError(lesson.path, {}, "", msg);
+        throw LessonError(lesson.path, lesson.durationAt, lesson.settings.duration ? "duration" : "", msg);
     }
     return result;
 }

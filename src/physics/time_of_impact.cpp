@@ -63,17 +63,24 @@ std::optional<double> timeOfImpact(const Body& a, const Vec2& accA, const Body& 
     double d = m.separationAt(0.0);
 
     if (d <= s.tolerance) {
-        // Touching now (and not approaching, or it would have been resolved): find where the
-        // bodies are clearly apart. Should they dig in instead, that is a contact now.
-        double h = 1e-12;
+        // Touching now (and not approaching, or it would have been resolved): probe ahead at
+        // doubling times until the bodies are clearly apart. A small bounce may come back before
+        // that: a probe that was apart followed by one that overlaps brackets the next contact.
+        // (Of probes h and 2h, one lies past a parabolic bounce's half-time, where its gap is at
+        // least 3/4 of the bounce's height, so a bounce higher than the tolerance is never missed.)
+        double h = 1e-12, lastApartT = -1, lastApartD = 0;
         for (int i = 0;; ++i) {
             if (h > horizon || i > 200) return std::nullopt;
             const double dh = m.separationAt(h);
-            if (dh < -s.tolerance) return 0.0;
+            if (dh < -s.tolerance) {
+                if (lastApartT > 0) return refineRoot(m, lastApartT, lastApartD, h, dh);
+                return 0.0;  // they dig in at once: a contact now
+            }
             if (dh > s.tolerance) {
                 t = h, d = dh;
                 break;
             }
+            if (dh > 1e-3 * s.tolerance) lastApartT = h, lastApartD = dh;
             h *= 2.0;
         }
     }

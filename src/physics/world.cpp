@@ -104,7 +104,10 @@ public:
             resolveContactsAt(t);
             updateRests();
             pushKeyframe(t);
-            if (sameInstant > 1000) stall(t, "contacts keep recurring at one instant");
+            if (sameInstant > 1000) {
+                stall(t, "a contact keeps recurring at one instant");
+                result_.problemBodies = nextPair_;
+            }
             if (int(result_.keyframes.size()) > settings_.maxEvents) {
                 result_.stop = StopReason::TooManyEvents;
                 result_.problem = "more than " + std::to_string(settings_.maxEvents) +
@@ -131,7 +134,7 @@ private:
     bool pairMatters(int i, int j) const { return !(bodies_[i].isStatic && bodies_[j].isStatic); }
 
     // Phase: the earliest of every pair's time of impact and every resting body's leaving time.
-    double nextEventTime(double t, double end) const {
+    double nextEventTime(double t, double end) {
         double best = kInf;
         const int n = int(bodies_.size());
         for (int i = 0; i < n; ++i) {
@@ -145,23 +148,35 @@ private:
                 const double horizon = std::min({end - t, best - t, escapeTime(bodies_[i], ai, bodies_[j], aj)});
                 if (!(horizon > 0) && separation(bodies_[i], bodies_[j]) > toi_.tolerance) continue;
                 if (auto hit = timeOfImpact(bodies_[i], ai, bodies_[j], aj, std::max(horizon, 0.0), toi_))
-                    best = std::min(best, t + *hit);
+                    if (t + *hit < best) best = t + *hit, nextPair_ = {i, j};
             }
         }
         return best;
     }
 
+    // Half-length of the support's face with normal n, and where body i's centre is along it.
+    std::pair<double, double> facePosition(int i, int support, const Vec2& n) const {
+        const Body& s = bodies_[support];
+        const Vec2 tangent = perp(n);
+        const Vec2 h = std::get<Box>(s.shape).halfExtents();
+        const Vec2 tl = rotate(tangent, -s.angle);
+        return {std::abs(tl.x()) * h.x() + std::abs(tl.y()) * h.y(), (bodies_[i].position - s.position).dot(tangent)};
+    }
+
+    // A body can rest on a face only while its centre is over it (or at its end, moving back).
+    bool withinFace(int i, int support, const Vec2& n) const {
+        const auto [half, s0] = facePosition(i, support, n);
+        if (std::abs(s0) < half) return true;
+        const double v = (bodies_[i].velocity + accelerationOf(i) * 0.0).dot(perp(n));
+        return std::abs(s0) == half && s0 * v < 0;
+    }
+
     // When the centre of a resting body passes the end of its supporting face.
     double leaveFaceTime(int i) const {
         const Rest& r = rest_[i];
-        const Body& s = bodies_[r.support];
         const Vec2 tangent = perp(r.normal);
-        const Vec2 h = std::get<Box>(s.shape).halfExtents();
-        // Half-length of the face along `tangent`, in the support's frame.
-        const Vec2 tl = rotate(tangent, -s.angle);
-        const double half = std::abs(tl.x()) * h.x() + std::abs(tl.y()) * h.y();
+        const auto [half, s0] = facePosition(i, r.support, r.normal);
         const Body& b = bodies_[i];
-        const double s0 = (b.position - s.position).dot(tangent);
         const double v = b.velocity.dot(tangent), a = accelerationOf(i).dot(tangent);
         double first = kInf;
         for (double bound : {-half, half}) {
@@ -310,7 +325,7 @@ private:
                 int still = 0, stillPoint = -1;
                 for (int k = 0; k < m.pointCount; ++k)
                     if (std::abs(vn[k]) <= tol) ++still, stillPoint = k;
-                if (isFlat(i, m) && still == m.pointCount) {
+                if (isFlat(i, m) && still == m.pointCount && withinFace(i, s, *face)) {
                     settle(i, s, *face, m.separation);
                     break;
                 }
@@ -358,6 +373,7 @@ private:
     std::vector<Rest> rest_;
     ToiSettings toi_;
     SimulationResult result_;
+    std::array<int, 2> nextPair_{-1, -1};  // the pair whose time of impact came first
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Event-driven simulation: from collision to collision, each at its exact time.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,7 @@ struct SimulationResult {
     StopReason stop = StopReason::NoMoreCollisions;
     double endTime = 0;
     std::string problem;         // for Stalled / TooManyEvents: what happened, where
+    std::array<int, 2> problemBodies{-1, -1};  // the pair involved, when known
 };
 
 // Which models the scene needs (see models.hpp).
