@@ -1,1 +1,812 @@
+// The command line, run as a user runs it: the impulse binary in a child process, with its
+// exit code, standard output and standard error captured separately.
+//
+// Bad lessons live in tests/data/bad/, one mistake per file. The expected line and column of
+// every message are counted from those files by hand (and each test also checks that the line
+// it names really holds the mistake, so an edit to a data file cannot silently shift them).
+// Expected numbers of the worked solutions come from the exercise sheet or closed forms.
 #include <doctest/doctest.h>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kExe = IMPULSE_EXE;
+const std::string kLessonsDir = IMPULSE_LESSONS_DIR;
+const std::string kBadDir = IMPULSE_BAD_DIR;
+// The project's source folder: `solve lessons/...` is run from there, as the sheet says.
+const std::string kSourceDir = fs::path(kLessonsDir).parent_path().string();
+
+struct RunResult {
+    int code = -1;          // exit code; 128 + signal number when killed by a signal
+    bool signalled = false; // killed by a signal (a crash, or our timeout)
+    bool timedOut = false;
+    std::string out, err;
+};
+
+struct RunOptions {
+    std::optional<std::string> input;  // standard input; /dev/null when absent
+    std::string cwd;                   // working directory; unchanged when empty
+    // IMPULSE_LESSONS_DIR for the child: the bundled lessons by default; unset when absent.
+    std::optional<std::string> lessonsDir = kLessonsDir;
+    double timeoutSeconds = 60;
+};
+
+RunOptions inDir(const std::string& cwd) {
+    RunOptions o;
+    o.cwd = cwd;
+    return o;
+}
+
+RunOptions withInput(const std::string& input) {
+    RunOptions o;
+    o.input = input;
+    o.timeoutSeconds = 20;
+    return o;
+}
+
+RunOptions withLessonsDir(std::optional<std::string> dir) {
+    RunOptions o;
+    o.lessonsDir = std::move(dir);
+    return o;
+}
+
+// Runs `impulse args...` and waits for it. Standard output and standard error are read through
+// separate pipes (polled together, so neither can fill up and block the child).
+RunResult runImpulse(const std::vector<std::string>& args, const RunOptions& opt = RunOptions()) {
+    RunResult r;
+    int inPipe[2] = {-1, -1}, outPipe[2], errPipe[2];
+    REQUIRE(pipe(outPipe) == 0);
+    REQUIRE(pipe(errPipe) == 0);
+    if (opt.input) REQUIRE(pipe(inPipe) == 0);
+
+    // Environment for the child, prepared before fork.
+    std::vector<std::string> env;
+    for (char** e = environ; *e; ++e)
+        if (std::strncmp(*e, "IMPULSE_LESSONS_DIR=", 20) != 0) env.emplace_back(*e);
+    if (opt.lessonsDir) env.push_back("IMPULSE_LESSONS_DIR=" + *opt.lessonsDir);
+    std::vector<char*> envp;
+    for (auto& s : env) envp.push_back(s.data());
+    envp.push_back(nullptr);
+    std::vector<std::string> argStore = {kExe};
+    argStore.insert(argStore.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& s : argStore) argv.push_back(s.data());
+    argv.push_back(nullptr);
+
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        if (opt.input) {
+            dup2(inPipe[0], STDIN_FILENO);
+        } else {
+            const int devnull = open("/dev/null", O_RDONLY);
+            dup2(devnull, STDIN_FILENO);
+        }
+        dup2(outPipe[1], STDOUT_FILENO);
+        dup2(errPipe[1], STDERR_FILENO);
+        for (int fd : {inPipe[0], inPipe[1], outPipe[0], outPipe[1], errPipe[0], errPipe[1]})
+            if (fd > STDERR_FILENO) close(fd);
+        signal(SIGPIPE, SIG_DFL);  // the parent ignores it; an ignored signal survives exec
+        if (!opt.cwd.empty() && chdir(opt.cwd.c_str()) != 0) _exit(126);
+        execve(kExe.c_str(), argv.data(), envp.data());
+        _exit(127);
+    }
+    close(outPipe[1]);
+    close(errPipe[1]);
+
+    // Feed standard input (small) and collect both outputs.
+    std::string pendingInput = opt.input.value_or("");
+    int inFd = -1;
+    if (opt.input) {
+        close(inPipe[0]);
+        inFd = inPipe[1];
+        fcntl(inFd, F_SETFL, O_NONBLOCK);
+        if (pendingInput.empty()) close(inFd), inFd = -1;
+    }
+    signal(SIGPIPE, SIG_IGN);  // a child that exits without reading its input must not kill us
+    int outFd = outPipe[0], errFd = errPipe[0];
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(opt.timeoutSeconds);
+    while (outFd >= 0 || errFd >= 0) {
+        std::vector<pollfd> fds;
+        if (outFd >= 0) fds.push_back({outFd, POLLIN, 0});
+        if (errFd >= 0) fds.push_back({errFd, POLLIN, 0});
+        if (inFd >= 0) fds.push_back({inFd, POLLOUT, 0});
+        const int left = int(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                 deadline - std::chrono::steady_clock::now()).count());
+        if (left <= 0) {
+            r.timedOut = true;
+            kill(pid, SIGKILL);
+            break;
+        }
+        const int n = poll(fds.data(), fds.size(), left);
+        if (n < 0 && errno == EINTR) continue;
+        for (const pollfd& p : fds) {
+            if (!p.revents) continue;
+            if (p.fd == inFd) {
+                const ssize_t w = write(inFd, pendingInput.data(), pendingInput.size());
+                if (w > 0) pendingInput.erase(0, size_t(w));
+                if (w < 0 || pendingInput.empty()) close(inFd), inFd = -1;
+                continue;
+            }
+            char buf[4096];
+            const ssize_t got = read(p.fd, buf, sizeof buf);
+            std::string& sink = p.fd == outFd ? r.out : r.err;
+            if (got > 0) sink.append(buf, size_t(got));
+            else {
+                close(p.fd);
+                (p.fd == outFd ? outFd : errFd) = -1;
+            }
+        }
+    }
+    for (int fd : {inFd, outFd, errFd})
+        if (fd >= 0) close(fd);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
+    else if (WIFSIGNALED(status)) r.signalled = true, r.code = 128 + WTERMSIG(status);
+    return r;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+size_t countOf(const std::string& text, const std::string& part) {
+    size_t n = 0;
+    for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+    return n;
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Line `n` (1-based) of a file, "" past the end.
+std::string lineOf(const std::string& path, int n) {
+    std::istringstream in(readText(path));
+    std::string line;
+    for (int i = 1; std::getline(in, line); ++i)
+        if (i == n) return line;
+    return "";
+}
+
+// The title of a lesson file, read with a regular expression (the tests do not link TOML).
+std::string titleOf(const std::string& path) {
+    static const std::regex re(R"re(^title\s*=\s*"([^"]*)")re", std::regex::multiline);
+    std::smatch m;
+    const std::string text = readText(path);
+    return std::regex_search(text, m, re) ? m[1].str() : "";
+}
+
+std::vector<std::string> bundledLessonFiles() {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(kLessonsDir))
+        if (e.path().extension() == ".toml") out.push_back(e.path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// What a bad lesson must produce: "FILE:LINE:COL: error: KEY: message" on standard error.
+struct Expected {
+    std::string file;                // in tests/data/bad, given as a relative name from that folder
+    int line = 0;                    // 0: the message names no line (nor column)
+    int column = 0;                  // checked whenever line > 0
+    std::string lineText;            // what line `line` of the file holds (checks the test data)
+    std::string key;                 // key path; empty: none
+    std::vector<std::string> words;  // must all appear in the message
+};
+
+std::string expectedPrefix(const Expected& x) {
+    std::string p = x.file;
+    if (x.line > 0) p += ":" + std::to_string(x.line) + ":" + std::to_string(x.column);
+    p += ": error: ";
+    if (!x.key.empty()) p += x.key + ": ";
+    return p;
+}
+
+// Runs `impulse solve FILE` in tests/data/bad and checks the message; `validate FILE` and
+// `step FILE` must fail the same way.
+void checkBadLesson(const Expected& x) {
+    CAPTURE(x.file);
+    if (x.line > 0) {
+        INFO("line " << x.line << " of the test data file should hold: " << x.lineText);
+        REQUIRE(contains(lineOf(kBadDir + "/" + x.file, x.line), x.lineText));
+    }
+    const RunResult r = runImpulse({"solve", x.file}, inDir(kBadDir));
+    CAPTURE(r.err);
+    CHECK_FALSE(r.signalled);
+    CHECK(r.code == 1);
+    CHECK(r.out.empty());
+    const std::string prefix = expectedPrefix(x);
+    CAPTURE(prefix);
+    CHECK(r.err.rfind(prefix, 0) == 0);
+    for (const auto& w : x.words) {
+        CAPTURE(w);
+        CHECK(contains(r.err, w));
+    }
+    CHECK(countOf(r.err, "\n") == 1);  // one message, one line
+    CHECK((!r.err.empty() && r.err.back() == '\n'));
+
+    const RunResult v = runImpulse({"validate", x.file}, inDir(kBadDir));
+    CHECK(v.code == 1);
+    CHECK(v.out.empty());
+    CHECK(v.err == r.err);
+
+    const RunResult st = runImpulse({"step", x.file}, inDir(kBadDir));
+    CHECK(st.code == 1);
+    CHECK(st.out.empty());
+    CHECK(st.err == r.err);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Bad lessons: exit code 1 and a message naming file, line, column, key and what is wrong.
+
+TEST_CASE("cli: bad lesson: TOML syntax error names line and column") {
+    // "mass = 1.0 kg": the stray 'k' is column 12.
+    checkBadLesson({"syntax-error.toml", 8, 12, "mass = 1.0 kg", "", {"TOML syntax"}});
+}
+
+TEST_CASE("cli: bad lesson: missing title") {
+    checkBadLesson({"missing-title.toml", 1, 1, "", "title", {"missing required key 'title'"}});
+}
+
+TEST_CASE("cli: bad lesson: missing body name points at the [[body]] header") {
+    checkBadLesson({"missing-name.toml", 12, 1, "[[body]]", "body[2].name", {"missing required key 'name'"}});
+}
+
+TEST_CASE("cli: bad lesson: missing shape") {
+    checkBadLesson({"missing-shape.toml", 12, 1, "[[body]]", "body[2].shape",
+                    {"missing required key 'shape'", "\"circle\" or \"box\"", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: missing radius of a circle") {
+    checkBadLesson({"missing-radius.toml", 12, 1, "[[body]]", "body[2].radius",
+                    {"missing required key 'radius'", "circle", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: missing size of a box") {
+    checkBadLesson({"missing-size.toml", 12, 1, "[[body]]", "body[2].size",
+                    {"missing required key 'size'", "box", "crate"}});
+}
+
+TEST_CASE("cli: bad lesson: missing mass of a dynamic body suggests static = true") {
+    checkBadLesson({"missing-mass.toml", 12, 1, "[[body]]", "body[2].mass",
+                    {"missing required key 'mass'", "static = true", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: missing position") {
+    checkBadLesson({"missing-position.toml", 12, 1, "[[body]]", "body[2].position",
+                    {"missing required key 'position'", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: unknown top-level key with a suggestion") {
+    checkBadLesson({"unknown-top-key.toml", 3, 15, "restitutoin = 0.5", "restitutoin",
+                    {"unknown key 'restitutoin'", "did you mean 'restitution'?"}});
+}
+
+TEST_CASE("cli: bad lesson: unknown body key with a suggestion") {
+    checkBadLesson({"unknown-body-key.toml", 18, 11, "velocty = [-1.0, 0.0]", "body[2].velocty",
+                    {"unknown key 'velocty'", "did you mean 'velocity'?", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: a string where a number belongs") {
+    checkBadLesson({"type-string-for-number.toml", 8, 8, "mass = \"2.0\"", "body[1].mass",
+                    {"expected a number", "kg", "found a string", "left ball"}});
+}
+
+TEST_CASE("cli: bad lesson: a number where a string belongs") {
+    checkBadLesson({"type-number-for-string.toml", 13, 8, "name = 2", "body[2].name",
+                    {"expected a string", "found an integer"}});
+}
+
+TEST_CASE("cli: bad lesson: a boolean where a number belongs") {
+    checkBadLesson({"type-bool-for-number.toml", 7, 10, "radius = true", "body[1].radius",
+                    {"expected a number", "found true/false", "left ball"}});
+}
+
+TEST_CASE("cli: bad lesson: a string where a boolean belongs") {
+    checkBadLesson({"type-string-for-bool.toml", 15, 10, "static = \"yes\"", "body[2].static",
+                    {"expected true or false", "found a string", "wall"}});
+}
+
+TEST_CASE("cli: bad lesson: nan") {
+    checkBadLesson({"nan-mass.toml", 16, 8, "mass = nan", "body[2].mass", {"finite", "nan", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: inf") {
+    checkBadLesson({"inf-radius.toml", 7, 10, "radius = inf", "body[1].radius", {"finite", "inf", "left ball"}});
+}
+
+TEST_CASE("cli: bad lesson: -inf inside an array points at the element") {
+    // "velocity = [-inf, 0.0]": the element -inf starts at column 13.
+    checkBadLesson({"inf-velocity.toml", 18, 13, "velocity = [-inf, 0.0]", "body[2].velocity",
+                    {"finite", "-inf", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: mass 0") {
+    checkBadLesson({"mass-zero.toml", 8, 8, "mass = 0.0", "body[1].mass",
+                    {"greater than 0 kg", "found 0", "left ball"}});
+}
+
+TEST_CASE("cli: bad lesson: negative mass") {
+    checkBadLesson({"mass-negative.toml", 16, 8, "mass = -2.5", "body[2].mass",
+                    {"greater than 0 kg", "found -2.5", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: radius 0") {
+    checkBadLesson({"radius-zero.toml", 7, 10, "radius = 0", "body[1].radius",
+                    {"greater than 0 m", "found 0", "left ball"}});
+}
+
+TEST_CASE("cli: bad lesson: negative radius") {
+    checkBadLesson({"radius-negative.toml", 15, 10, "radius = -0.25", "body[2].radius",
+                    {"greater than 0 m", "found -0.25", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: box height 0") {
+    checkBadLesson({"size-zero.toml", 15, 8, "size = [1.0, 0.0]", "body[2].size",
+                    {"greater than 0 m", "[1, 0]", "crate"}});
+}
+
+TEST_CASE("cli: bad lesson: negative box width") {
+    checkBadLesson({"size-negative.toml", 15, 8, "size = [-1.5, 1.0]", "body[2].size",
+                    {"greater than 0 m", "[-1.5, 1]", "crate"}});
+}
+
+TEST_CASE("cli: bad lesson: restitution below 0") {
+    checkBadLesson({"restitution-negative.toml", 3, 15, "restitution = -0.1", "restitution",
+                    {"between 0 and 1", "found -0.1"}});
+}
+
+TEST_CASE("cli: bad lesson: restitution above 1") {
+    checkBadLesson({"restitution-too-big.toml", 4, 15, "restitution = 1.5", "restitution",
+                    {"between 0 and 1", "found 1.5"}});
+}
+
+TEST_CASE("cli: bad lesson: duplicate body names name the earlier body's line") {
+    // The third body (line 19) reuses the name of the first, whose [[body]] is on line 4.
+    checkBadLesson({"duplicate-name.toml", 20, 8, "name = \"ball\"", "body[3].name",
+                    {"duplicate body name \"ball\"", "body[1]", "line 4"}});
+    CHECK(lineOf(kBadDir + "/duplicate-name.toml", 4) == "[[body]]");
+}
+
+TEST_CASE("cli: bad lesson: unknown shape with a suggestion") {
+    checkBadLesson({"unknown-shape.toml", 14, 9, "shape = \"cirle\"", "body[2].shape",
+                    {"unknown shape \"cirle\"", "did you mean \"circle\"?", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: position with 3 numbers") {
+    checkBadLesson({"position-three.toml", 9, 12, "position = [-1.0, 0.0, 0.0]", "body[1].position",
+                    {"expected 2 numbers", "found 3", "left ball"}});
+}
+
+TEST_CASE("cli: bad lesson: velocity with 1 number") {
+    checkBadLesson({"velocity-one.toml", 18, 12, "velocity = [-1.0]", "body[2].velocity",
+                    {"expected 2 numbers", "found 1", "right ball"}});
+}
+
+TEST_CASE("cli: bad lesson: empty file") {
+    REQUIRE(fs::file_size(kBadDir + "/empty.toml") == 0);
+    checkBadLesson({"empty.toml", 0, 0, "", "", {"empty"}});
+}
+
+TEST_CASE("cli: bad lesson: whitespace-only file") {
+    const std::string text = readText(kBadDir + "/whitespace.toml");
+    REQUIRE(!text.empty());
+    REQUIRE(text.find_first_not_of(" \t\n") == std::string::npos);
+    checkBadLesson({"whitespace.toml", 0, 0, "", "", {"empty"}});
+}
+
+TEST_CASE("cli: bad lesson: missing file") {
+    REQUIRE_FALSE(fs::exists(kBadDir + "/no-such-lesson.toml"));
+    checkBadLesson({"no-such-lesson.toml", 0, 0, "", "", {"cannot open", "No such file"}});
+}
+
+TEST_CASE("cli: bad lesson: bodies overlapping at the start name both bodies and the depth") {
+    // Radii 1 + 1, centres 1.5 m apart: depth 0.5 m.
+    checkBadLesson({"overlap.toml", 17, 12, "position = [1.5, 0.0]", "body[2].position",
+                    {"\"ball A\"", "\"ball B\"", "overlap by 0.5 m"}});
+}
+
+TEST_CASE("cli: bad lesson: balls moving apart never collide") {
+    checkBadLesson({"moving-apart.toml", 0, 0, "", "", {"nothing ever collides"}});
+}
+
+TEST_CASE("cli: bad lesson: a duration too short for the collision") {
+    // The message points at the duration, the thing to change ("duration = 0.25": column 12).
+    checkBadLesson({"duration-too-short.toml", 3, 12, "duration = 0.25", "duration",
+                    {"nothing ever collides", "duration of 0.25 s"}});
+}
+
+TEST_CASE("cli: bad lesson: a single body") {
+    checkBadLesson({"single-body.toml", 4, 1, "[[body]]", "body", {"only one body", "at least two"}});
+}
+
+TEST_CASE("cli: bad lesson: a static body with a mass") {
+    checkBadLesson({"static-mass.toml", 17, 8, "mass = 100.0", "body[2].mass", {"static", "mass", "wall"}});
+}
+
+TEST_CASE("cli: bad lesson: a static body with a velocity") {
+    checkBadLesson({"static-velocity.toml", 18, 12, "velocity = [-1.0, 0.0]", "body[2].velocity",
+                    {"static body never moves", "wall"}});
+}
+
+TEST_CASE("cli: bad lesson: duration 0") {
+    checkBadLesson({"duration-zero.toml", 3, 12, "duration = 0.0", "duration", {"greater than 0 s", "found 0"}});
+}
+
+TEST_CASE("cli: bad lesson: negative duration") {
+    checkBadLesson({"duration-negative.toml", 4, 12, "duration = -2", "duration", {"greater than 0 s", "found -2"}});
+}
+
+TEST_CASE("cli: bad lesson: negative friction") {
+    checkBadLesson({"friction-negative.toml", 3, 12, "friction = -0.2", "friction", {"0 or more", "found -0.2"}});
+}
+
+TEST_CASE("cli: bad lesson: gravity with 3 numbers") {
+    checkBadLesson({"gravity-length.toml", 3, 11, "gravity = [0.0, -9.81, 0.0]", "gravity",
+                    {"expected 2 numbers", "found 3"}});
+}
+
+TEST_CASE("cli: bad lesson: a folder given as the lesson file is not called empty") {
+    // `impulse solve .` in tests/data/bad: the argument exists, but it is a folder.
+    const RunResult r = runImpulse({"solve", "."}, inDir(kBadDir));
+    CAPTURE(r.err);
+    CHECK_FALSE(r.signalled);
+    CHECK(r.code == 1);
+    CHECK(r.err.rfind(".: error: ", 0) == 0);
+    CHECK(contains(r.err, "directory"));
+    CHECK_FALSE(contains(r.err, "empty"));
+}
+
+TEST_CASE("cli: bad lesson: an ambiguous bundled-lesson name lists the candidates") {
+    // "7" is the start of both 7.1-oblique-balls.toml and 7.2-spinning-boxes.toml.
+    const RunResult r = runImpulse({"solve", "7"}, inDir(kBadDir));
+    CAPTURE(r.err);
+    CHECK(r.code == 1);
+    CHECK(contains(r.err, "7.1-oblique-balls.toml"));
+    CHECK(contains(r.err, "7.2-spinning-boxes.toml"));
+}
+
+TEST_CASE("cli: every file in tests/data/bad is rejected by validate") {
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(kBadDir))
+        if (e.path().extension() == ".toml") files.push_back(e.path().filename().string());
+    std::sort(files.begin(), files.end());
+    REQUIRE(files.size() >= 40);
+    std::vector<std::string> args = {"validate"};
+    args.insert(args.end(), files.begin(), files.end());
+    const RunResult r = runImpulse(args, inDir(kBadDir));
+    CAPTURE(r.out);
+    CHECK(r.code == 1);
+    CHECK(r.out.empty());
+    CHECK(countOf(r.err, "\n") == files.size());
+    for (const auto& f : files) {
+        CAPTURE(f);
+        CHECK(contains(r.err, f + ":"));
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// solve
+
+TEST_CASE("cli: solve 7.1 prints the sheet's velocities") {
+    const RunResult r = runImpulse({"solve", "7.1"});
+    CAPTURE(r.err);
+    CHECK(r.code == 0);
+    CHECK(r.err.empty());
+    CHECK(contains(r.out, "Exercise 7.1"));
+    CHECK(contains(r.out, "(4.375, -3.248)"));
+    CHECK(contains(r.out, "(5.625, 3.248)"));
+}
+
+TEST_CASE("cli: solve lessons/7.2-spinning-boxes.toml prints the sheet's numbers") {
+    const RunResult r = runImpulse({"solve", "lessons/7.2-spinning-boxes.toml"}, inDir(kSourceDir));
+    CAPTURE(r.err);
+    CHECK(r.code == 0);
+    CHECK(r.err.empty());
+    CHECK(contains(r.out, "Exercise 7.2"));
+    for (const char* number : {"-10.78", "-0.7817", "-8.086", "3.711", "7.071"}) {
+        CAPTURE(number);
+        CHECK(contains(r.out, number));
+    }
+}
+
+TEST_CASE("cli: solve 7.1 --json matches the closed form") {
+    const RunResult r = runImpulse({"solve", "7.1", "--json"});
+    CAPTURE(r.err);
+    REQUIRE(r.code == 0);
+    CHECK(r.err.empty());
+    nlohmann::json doc;
+    REQUIRE_NOTHROW(doc = nlohmann::json::parse(r.out));
+    CHECK(doc["title"] == "Exercise 7.1: oblique collision of two balls");
+    REQUIRE(doc["collisions"].is_array());
+    REQUIRE(doc["collisions"].size() == 1);
+    const auto& c = doc["collisions"][0];
+    const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
+    CHECK(c["time"].get<double>() == 0.0);  // the balls touch at the start
+    CHECK(c["bodies"] == nlohmann::json::array({"ball 1", "ball 2"}));
+    // Radius 1: the contact point is 1 m from ball 1's centre along the normal.
+    REQUIRE(c["point"].size() == 2);
+    CHECK(c["point"][0].get<double>() == doctest::Approx(c30).epsilon(1e-12));
+    CHECK(c["point"][1].get<double>() == doctest::Approx(s30).epsilon(1e-12));
+    REQUIRE(c["normal"].size() == 2);
+    CHECK(std::abs(c["normal"][0].get<double>() - c30) < 1e-12);
+    CHECK(std::abs(c["normal"][1].get<double>() - s30) < 1e-12);
+    // j = -(1 + e) (v1 - v2).n / (1/m1 + 1/m2) = -1.5 * 10 cos 30 / 2.
+    CHECK(std::abs(c["impulse"].get<double>() - (-7.5 * c30)) < 1e-12);
+
+    REQUIRE(c["before"].size() == 2);
+    REQUIRE(c["after"].size() == 2);
+    for (const char* when : {"before", "after"}) {
+        CAPTURE(when);
+        CHECK(c[when][0]["name"] == "ball 1");
+        CHECK(c[when][1]["name"] == "ball 2");
+        for (int k = 0; k < 2; ++k) {
+            CHECK(c[when][k]["velocity"].size() == 2);
+            CHECK(c[when][k]["angular_velocity"].get<double>() == 0.0);
+        }
+    }
+    CHECK(c["before"][0]["velocity"] == nlohmann::json::array({10.0, 0.0}));
+    CHECK(c["before"][1]["velocity"] == nlohmann::json::array({0.0, 0.0}));
+    // v1+ = v1- + j n / m1, v2+ = v2- - j n / m2.
+    const double j = -7.5 * c30;
+    CHECK(c["after"][0]["velocity"][0].get<double>() == doctest::Approx(10 + j * c30).epsilon(1e-12));
+    CHECK(c["after"][0]["velocity"][1].get<double>() == doctest::Approx(j * s30).epsilon(1e-12));
+    CHECK(c["after"][1]["velocity"][0].get<double>() == doctest::Approx(-j * c30).epsilon(1e-12));
+    CHECK(c["after"][1]["velocity"][1].get<double>() == doctest::Approx(-j * s30).epsilon(1e-12));
+    CHECK(c["after"][0]["velocity"][0].get<double>() == doctest::Approx(4.375).epsilon(1e-12));
+    CHECK(c["after"][1]["velocity"][0].get<double>() == doctest::Approx(5.625).epsilon(1e-12));
+}
+
+TEST_CASE("cli: solve 7.2 --json has the sheet's numbers") {
+    const RunResult r = runImpulse({"solve", "lessons/7.2-spinning-boxes.toml", "--json"}, inDir(kSourceDir));
+    CAPTURE(r.err);
+    REQUIRE(r.code == 0);
+    nlohmann::json j;
+    REQUIRE_NOTHROW(j = nlohmann::json::parse(r.out));
+    CHECK(j["title"] == "Exercise 7.2: a spinning box hits a box at a corner");
+    REQUIRE(j["collisions"].size() == 1);
+    const auto& c = j["collisions"][0];
+    CHECK(c["time"].get<double>() == 0.0);
+    CHECK(c["bodies"] == nlohmann::json::array({"box 1", "box 2"}));
+    CHECK(c["point"][0].get<double>() == doctest::Approx(1.0).epsilon(1e-9));
+    CHECK(c["point"][1].get<double>() == doctest::Approx(-0.5).epsilon(1e-9));
+    CHECK(c["normal"][0].get<double>() == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(std::abs(c["normal"][1].get<double>()) < 1e-12);
+    CHECK(c["impulse"].get<double>() == doctest::Approx(-10.78).epsilon(1e-3));
+    REQUIRE(c["after"].size() == 2);
+    CHECK(c["after"][0]["name"] == "box 1");
+    CHECK(c["after"][0]["velocity"][0].get<double>() == doctest::Approx(-0.7817).epsilon(1e-3));
+    CHECK(c["after"][0]["angular_velocity"].get<double>() == doctest::Approx(-8.086).epsilon(1e-3));
+    CHECK(c["after"][1]["name"] == "box 2");
+    CHECK(c["after"][1]["velocity"][0].get<double>() == doctest::Approx(3.711).epsilon(1e-3));
+    CHECK(c["after"][1]["velocity"][1].get<double>() == doctest::Approx(7.071).epsilon(1e-3));
+    CHECK(c["before"][1]["angular_velocity"].get<double>() == doctest::Approx(5.0));
+}
+
+// ---------------------------------------------------------------------------------------------
+// step
+
+namespace {
+// Positions of each "Step i/N:" header, in order of appearance.
+std::vector<std::pair<int, int>> stepHeaders(const std::string& out) {
+    static const std::regex re(R"(\nStep (\d+)/(\d+): )");
+    std::vector<std::pair<int, int>> steps;
+    for (auto it = std::sregex_iterator(out.begin(), out.end(), re); it != std::sregex_iterator(); ++it)
+        steps.emplace_back(std::stoi((*it)[1]), std::stoi((*it)[2]));
+    return steps;
+}
+}  // namespace
+
+TEST_CASE("cli: step with standard input not a terminal prints every step and exits") {
+    for (const char* lesson : {"7.1", "7.2"}) {
+        CAPTURE(lesson);
+        const RunResult r = runImpulse({"step", lesson});  // stdin: /dev/null
+        CAPTURE(r.err);
+        CHECK_FALSE(r.timedOut);
+        CHECK(r.code == 0);
+        CHECK(r.err.empty());
+        const auto steps = stepHeaders(r.out);
+        REQUIRE(steps.size() >= 2);
+        const int n = steps.front().second;
+        CHECK(int(steps.size()) == n);
+        for (int i = 0; i < int(steps.size()); ++i) {
+            CHECK(steps[i].first == i + 1);
+            CHECK(steps[i].second == n);
+        }
+        CHECK(contains(r.out, "Step " + std::to_string(n) + "/" + std::to_string(n) + ":"));
+        CHECK_FALSE(contains(r.out, "[q] quit"));  // no prompt without a terminal
+    }
+}
+
+TEST_CASE("cli: step --interactive: next, back, quit") {
+    const RunResult r = runImpulse({"step", "--interactive", "7.1"}, withInput("n\nb\nq\n"));
+    CAPTURE(r.out);
+    CAPTURE(r.err);
+    CHECK_FALSE(r.timedOut);
+    CHECK(r.code == 0);
+    const auto steps = stepHeaders(r.out);
+    REQUIRE(steps.size() == 3);
+    CHECK(steps[0].first == 1);
+    CHECK(steps[1].first == 2);
+    CHECK(steps[2].first == 1);
+    CHECK(steps[0].second > 2);  // there was more to see: q stopped it
+    CHECK(countOf(r.out, "[q] quit") == 3);  // asked after each shown step
+}
+
+TEST_CASE("cli: step --interactive at the end of input stops") {
+    const RunResult r = runImpulse({"step", "--interactive", "7.1"}, withInput(""));
+    CHECK_FALSE(r.timedOut);
+    CHECK(r.code == 0);
+    CHECK(stepHeaders(r.out).size() == 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// validate and lessons
+
+TEST_CASE("cli: validate accepts every bundled lesson") {
+    const auto files = bundledLessonFiles();
+    REQUIRE(files.size() >= 8);
+    std::vector<std::string> args = {"validate"};
+    args.insert(args.end(), files.begin(), files.end());
+    const RunResult r = runImpulse(args);
+    CAPTURE(r.err);
+    CHECK(r.code == 0);
+    CHECK(r.err.empty());
+    CHECK(countOf(r.out, ": ok: ") == files.size());
+    for (const auto& f : files) {
+        CAPTURE(f);
+        CHECK(contains(r.out, f + ": ok: \"" + titleOf(f) + "\""));
+    }
+}
+
+TEST_CASE("cli: validate on good and bad lessons exits 1 and reports only the bad ones on stderr") {
+    const std::string good1 = kLessonsDir + "/7.1-oblique-balls.toml";
+    const std::string good2 = kLessonsDir + "/head-on-elastic.toml";
+    const std::string bad1 = kBadDir + "/mass-zero.toml";
+    const std::string bad2 = kBadDir + "/syntax-error.toml";
+    const RunResult r = runImpulse({"validate", good1, bad1, good2, bad2});
+    CAPTURE(r.out);
+    CAPTURE(r.err);
+    CHECK(r.code == 1);
+    CHECK(contains(r.out, good1 + ": ok: "));
+    CHECK(contains(r.out, good2 + ": ok: "));
+    CHECK_FALSE(contains(r.out, "mass-zero"));
+    CHECK_FALSE(contains(r.out, "syntax-error"));
+    CHECK(contains(r.err, bad1 + ":8:8: error: body[1].mass: "));
+    CHECK(contains(r.err, bad2 + ":8:12: error: "));
+    CHECK(countOf(r.err, "\n") == 2);
+    CHECK_FALSE(contains(r.err, "oblique"));
+    CHECK_FALSE(contains(r.err, "head-on"));
+}
+
+TEST_CASE("cli: lessons lists every bundled lesson with its title") {
+    const auto files = bundledLessonFiles();
+    REQUIRE(files.size() >= 8);
+    const RunResult r = runImpulse({"lessons"});
+    CAPTURE(r.out);
+    CHECK(r.code == 0);
+    CHECK(r.err.empty());
+    CHECK_FALSE(contains(r.out, "(invalid"));
+    for (const auto& f : files) {
+        const std::string line = "  " + fs::path(f).filename().string() + "  " + titleOf(f) + "\n";
+        CAPTURE(line);
+        CHECK(!titleOf(f).empty());
+        CHECK(contains(r.out, line));
+    }
+}
+
+TEST_CASE("cli: without IMPULSE_LESSONS_DIR the bundled lessons are still found") {
+    const RunResult r = runImpulse({"lessons"}, withLessonsDir(std::nullopt));
+    CAPTURE(r.out);
+    CHECK(r.code == 0);
+    const std::string head = "Bundled lessons (";
+    REQUIRE(r.out.rfind(head, 0) == 0);
+    const size_t end = r.out.find("):\n");
+    REQUIRE(end != std::string::npos);
+    const std::string dir = r.out.substr(head.size(), end - head.size());
+    std::error_code ec;
+    CHECK(fs::equivalent(dir, kLessonsDir, ec));
+    CHECK(contains(r.out, "  7.1-oblique-balls.toml  Exercise 7.1"));
+
+    const RunResult s = runImpulse({"solve", "7.1"}, withLessonsDir(std::nullopt));
+    CHECK(s.code == 0);
+    CHECK(contains(s.out, "(4.375, -3.248)"));
+}
+
+TEST_CASE("cli: lessons goes on past an invalid lesson in its folder") {
+    const RunResult r = runImpulse({"lessons"}, withLessonsDir(kBadDir));
+    CAPTURE(r.out);
+    CHECK(r.code == 0);
+    CHECK(contains(r.out, "Bundled lessons (" + kBadDir + "):\n"));
+    CHECK(contains(r.out, "  empty.toml  (invalid: the lesson file is empty"));
+    CHECK(contains(r.out, "  moving-apart.toml  Bad: the balls move apart\n"));  // loads; only solving fails
+    CHECK(contains(r.out, "  mass-zero.toml  (invalid: "));
+}
+
+// ---------------------------------------------------------------------------------------------
+// help and usage errors
+
+TEST_CASE("cli: --help for the app and each subcommand exits 0 with an example") {
+    const RunResult app = runImpulse({"--help"});
+    CHECK(app.code == 0);
+    CHECK(contains(app.out, "Example"));
+    for (const char* sub : {"solve", "step", "validate", "lessons"}) CHECK(contains(app.out, sub));
+
+    const std::vector<std::pair<std::string, std::string>> subs = {
+        {"solve", "--json"}, {"step", "--interactive"}, {"validate", "LESSON"}, {"lessons", "List the bundled"}};
+    for (const auto& [sub, own] : subs) {
+        CAPTURE(sub);
+        const RunResult r = runImpulse({sub, "--help"});
+        CAPTURE(r.out);
+        CHECK(r.code == 0);
+        CHECK(contains(r.out, "Example"));
+        CHECK(contains(r.out, own));
+        // The subcommand's own example, not the app's list of examples.
+        CHECK(contains(r.out, "Example:\n  impulse " + sub));
+    }
+}
+
+TEST_CASE("cli: bad usage exits 2") {
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{}, "subcommand"},
+        {{"solve"}, "LESSON"},
+        {{"step"}, "LESSON"},
+        {{"validate"}, "LESSON"},
+        {{"solve", "7.1", "--jsn"}, "--jsn"},
+        {{"solve", "7.1", "extra"}, "extra"},
+    };
+    for (const auto& [args, word] : cases) {
+        std::string shown;
+        for (const auto& a : args) shown += " " + a;
+        CAPTURE(shown);
+        const RunResult r = runImpulse(args);
+        CAPTURE(r.err);
+        CHECK_FALSE(r.signalled);
+        CHECK(r.code == 2);
+        CHECK(contains(r.err, word));
+        CHECK_FALSE(contains(r.out, "== Exercise"));
+    }
+}
+
+TEST_CASE("cli: an unknown subcommand exits 2 and the message names it") {
+    for (const std::string word : {"frobnicate", "slove"}) {
+        CAPTURE(word);
+        const RunResult r = runImpulse({word, "7.1"});
+        CAPTURE(r.err);
+        CHECK_FALSE(r.signalled);
+        CHECK(r.code == 2);
+        CHECK(r.out.empty());
+        // The user typed a subcommand, so "a subcommand is required" alone misleads: the message
+        // must say which word was not understood.
+        CHECK(contains(r.err, word));
+    }
+}

@@ -1,6 +1,7 @@
 // impulse: the command line. Parses arguments, loads lessons, prints what the solver found.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -10,6 +11,7 @@
 #include "explain/solution_steps.hpp"
 #include "lesson/bundled_lessons.hpp"
 #include "lesson/lesson.hpp"
+#include "lesson/suggest.hpp"
 #include "step_through.hpp"
 
 using namespace impulse;
@@ -116,6 +118,17 @@ int main(int argc, char** argv) {
     app.add_subcommand("lessons", "List the bundled lessons with their titles")
         ->footer("Example:\n  impulse lessons");
 
+    // CLI11 would only say "a subcommand is required" for a misspelt one: name it instead.
+    if (argc > 1 && argv[1][0] != '-') {
+        const std::vector<std::string> commands = {"solve", "step", "validate", "lessons"};
+        const std::string word = argv[1];
+        if (std::find(commands.begin(), commands.end(), word) == commands.end()) {
+            std::cerr << "impulse: unknown command '" << word << "'";
+            if (auto s = closestMatch(word, commands)) std::cerr << "; did you mean '" << *s << "'?";
+            std::cerr << "\nCommands: solve, step, validate, lessons. Run 'impulse --help' for more.\n";
+            return kUsageError;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

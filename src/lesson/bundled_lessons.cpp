@@ -1,5 +1,7 @@
 #include "bundled_lessons.hpp"
 
+#include "lesson_error.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -43,6 +45,11 @@ std::string resolveLessonArgument(const std::string& arg, const std::string& arg
     for (const auto& path : bundledLessons(argv0)) {
         const std::string name = fs::path(path).filename().string();
         if (name.rfind(arg, 0) == 0) matches.push_back(path);
+    }
+    if (matches.size() > 1) {
+        std::string msg = "no such file, and it names more than one bundled lesson:";
+        for (const auto& m : matches) msg.append(" ").append(fs::path(m).filename().string());
+        throw LessonError(arg, {}, "", msg.append(" (give more of the name)"));
     }
     return matches.size() == 1 ? matches.front() : arg;
 }

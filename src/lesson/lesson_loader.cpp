@@ -1,6 +1,7 @@
 // Lesson files: TOML in, a checked physics scene out. Every error names file, line and key.
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -126,6 +127,9 @@ private:
 };
 
 std::string readFile(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw LessonError(path, {}, "", "this is a directory, not a lesson file (give a .toml file inside it)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw LessonError(path, {}, "", "cannot open the lesson file: " + std::string(std::strerror(errno)));
     std::ostringstream s;
@@ -144,7 +148,7 @@ BodyEntry readBody(const std::string& file, const toml::table& t, int index) {
     const std::string prefix = "body[" + std::to_string(index) + "].";
     TableReader pre(file, t, prefix, "");
     const auto name = pre.text("name");
-    const std::string owner = name ? " (body \"" + *name + "\")" : "";
+    const std::string owner = name && !name->empty() ? " (body \"" + *name + "\")" : "";
     TableReader r(file, t, prefix, owner);
     r.rejectUnknownKeys(lessonBodyKeys(), "[[body]]");
     if (!name) r.fail(nullptr, "name", "missing required key 'name' (each body needs a unique name)");

@@ -79,13 +79,18 @@ Manifold collideBoxes(const Body& a, const Body& b, double tolerance) {
 
     // The reference face is the face of least penetration (largest separation). When the two
     // bodies' best faces tie within the tolerance (corner on corner, or two equal faces flush),
-    // the face whose normal points most nearly at the other body's centre is taken, and body 1's
-    // face on an exact tie, so the choice is deterministic and symmetric in spirit.
+    // the face whose normal points most nearly at the other body's centre is taken; on an exact
+    // tie of that too, the normal nearer the x axis. Both rules ignore which body is listed
+    // first, so swapping the bodies only flips the normal.
     bool refIsB;
     if (sb.separation > sa.separation + tolerance) refIsB = true;
     else if (sa.separation > sb.separation + tolerance) refIsB = false;
-    else refIsB = alignment(gb.normal[sb.edge], gb.centre, ga.centre) >
-                  alignment(ga.normal[sa.edge], ga.centre, gb.centre) + 1e-12;
+    else {
+        const double alignA = alignment(ga.normal[sa.edge], ga.centre, gb.centre);
+        const double alignB = alignment(gb.normal[sb.edge], gb.centre, ga.centre);
+        if (std::abs(alignA - alignB) > 1e-12) refIsB = alignB > alignA;
+        else refIsB = std::abs(gb.normal[sb.edge].x()) > std::abs(ga.normal[sa.edge].x()) + 1e-12;
+    }
 
     const BoxGeometry& ref = refIsB ? gb : ga;
     const BoxGeometry& inc = refIsB ? ga : gb;
@@ -111,8 +116,12 @@ Manifold collideBoxes(const Body& a, const Body& b, double tolerance) {
     m.separation = std::max(sa.separation, sb.separation);
     if (clipSegment(c1, incident, -t, -t.dot(v1)) < 2 || clipSegment(c2, c1, t, t.dot(v2)) < 2) {
         // The incident edge lies wholly beside the reference face (corner near corner): the
-        // contact is the incident body's deepest corner itself.
-        const int k = (incident[0].x - v1).dot(nRef) <= (incident[1].x - v1).dot(nRef) ? 0 : 1;
+        // contact is the incident edge's end nearest the reference face segment.
+        auto distanceToFace = [&](const Vec2& x) {
+            const double s = std::clamp((x - v1).dot(t), 0.0, (v2 - v1).norm());
+            return (x - (v1 + s * t)).norm();
+        };
+        const int k = distanceToFace(incident[0].x) <= distanceToFace(incident[1].x) ? 0 : 1;
         c2 = {incident[k], incident[k]};
     }
 
