@@ -6,7 +6,8 @@ add_executable(physics_tests
   test_closed_forms.cpp
   test_collide.cpp
   test_time_of_impact.cpp
-  test_events.cpp)
+  test_events.cpp
+  test_friction.cpp)
 target_link_libraries(physics_tests PRIVATE impulse_physics doctest::doctest)
 doctest_discover_tests(physics_tests)
 
