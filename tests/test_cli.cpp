@@ -223,7 +223,8 @@ struct Expected {
 
 std::string expectedPrefix(const Expected& x) {
     std::string p = x.file;
-    if (x.line > 0) p += ":" + std::to_string(x.line) + ":" + std::to_string(x.column);
+    // Appended piece by piece: "literal" + std::string trips GCC 12's false -Wrestrict (PR 105329).
+    if (x.line > 0) p.append(":").append(std::to_string(x.line)).append(":").append(std::to_string(x.column));
     p += ": error: ";
     if (!x.key.empty()) p += x.key + ": ";
     return p;
