@@ -53,10 +53,57 @@ add_library(impulse_explain STATIC
   src/explain/json_report.cpp)
 target_link_libraries(impulse_explain PUBLIC impulse_lesson nlohmann_json::nlohmann_json)
 
+# render: lessons to frames through OSMesa. The only module that touches OpenGL.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+# Shaders and themes are compiled into the binary, so a moved or installed impulse still works.
+set(IMPULSE_EMBEDDED_FILES
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shape.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shape.frag)
+set(IMPULSE_EMBEDDED_ASSETS
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/theme-light.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/theme-dark.toml)
+set(IMPULSE_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(
+  OUTPUT ${IMPULSE_GENERATED}/embedded_shaders.hpp
+  COMMAND ${CMAKE_COMMAND} "-DFILES=$<JOIN:${IMPULSE_EMBEDDED_FILES},::>" -DOUT=${IMPULSE_GENERATED}/embedded_shaders.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${IMPULSE_EMBEDDED_FILES} cmake/embed_text.cmake
+  COMMENT "Embedding shaders")
+add_custom_command(
+  OUTPUT ${IMPULSE_GENERATED}/embedded_assets.hpp
+  COMMAND ${CMAKE_COMMAND} "-DFILES=$<JOIN:${IMPULSE_EMBEDDED_ASSETS},::>" -DOUT=${IMPULSE_GENERATED}/embedded_assets.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${IMPULSE_EMBEDDED_ASSETS} cmake/embed_text.cmake
+  COMMENT "Embedding themes")
+add_library(impulse_render STATIC
+  src/render/offscreen_context.cpp
+  src/render/font_atlas.cpp
+  src/render/canvas.cpp
+  src/render/theme.cpp
+  src/render/camera.cpp
+  src/render/timeline.cpp
+  src/render/render_settings.cpp
+  src/render/frame_painter.cpp
+  src/render/png_writer.cpp
+  src/render/video_pipe.cpp
+  src/render/render_job.cpp
+  ${IMPULSE_GENERATED}/embedded_shaders.hpp
+  ${IMPULSE_GENERATED}/embedded_assets.hpp)
+target_include_directories(impulse_render PRIVATE ${IMPULSE_GENERATED})
+target_link_libraries(impulse_render PUBLIC impulse_lesson PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG
+                      Threads::Threads)
+target_compile_definitions(impulse_render PRIVATE
+  IMPULSE_SOURCE_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
 add_executable(impulse
   src/cli/main.cpp
+  src/cli/render_command.cpp
   src/cli/step_through.cpp)
-target_link_libraries(impulse PRIVATE impulse_explain CLI11::CLI11)
+target_link_libraries(impulse PRIVATE impulse_explain impulse_render CLI11::CLI11)
 
 include(CTest)
 if(BUILD_TESTING)

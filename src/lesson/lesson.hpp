@@ -1,6 +1,7 @@
 // A lesson: one exercise, as a teacher writes it in lessons/*.toml, turned into a scene.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,21 @@
 #include "physics/world.hpp"
 
 namespace impulse {
+
+// The lesson's [render] table: how `impulse render` shows it (every key optional; the command
+// line overrides). Plain data: the lesson module knows nothing of rendering.
+struct LessonRender {
+    std::optional<double> from, to;           // s
+    std::optional<double> fps;
+    std::optional<double> slowMotion;         // >= 1
+    std::optional<double> slowWindow;         // s, > 0
+    std::optional<std::array<double, 4>> camera;  // xmin, ymin, xmax, ymax in m
+    std::optional<std::string> theme;
+    std::vector<std::string> show, hide;      // overlay names
+};
+
+// Overlay names `show` and `hide` accept (checked by the loader, with suggestions).
+const std::vector<std::string>& lessonOverlayNames();
 
 struct Lesson {
     std::string path;                 // as given, for messages
@@ -21,6 +37,7 @@ struct Lesson {
     std::vector<Body> bodies;         // SI units, radians
     std::vector<SourceLocation> bodyLocations;  // the [[body]] header of each
     SourceLocation durationAt;        // where `duration` is set (line 0 if it is not)
+    LessonRender render;
 };
 
 // Reads and checks a lesson file. Throws LessonError, naming file, line, column and key, for
@@ -38,5 +55,6 @@ SimulationResult solveLesson(const Lesson& lesson);
 // Every key the loader knows, for documentation and suggestions.
 const std::vector<std::string>& lessonTopLevelKeys();
 const std::vector<std::string>& lessonBodyKeys();
+const std::vector<std::string>& lessonRenderKeys();
 
 }  // namespace impulse

@@ -15,7 +15,7 @@ namespace impulse {
 
 const std::vector<std::string>& lessonTopLevelKeys() {
     static const std::vector<std::string> keys = {"title",    "question", "restitution", "gravity",
-                                                  "friction", "duration", "body"};
+                                                  "friction", "duration", "body",        "render"};
     return keys;
 }
 
@@ -23,6 +23,18 @@ const std::vector<std::string>& lessonBodyKeys() {
     static const std::vector<std::string> keys = {"name",     "shape", "radius", "size",     "mass",
                                                   "static",   "position", "angle", "velocity", "angular_velocity"};
     return keys;
+}
+
+const std::vector<std::string>& lessonRenderKeys() {
+    static const std::vector<std::string> keys = {"from",   "to",    "fps",  "slow_motion", "slow_window",
+                                                  "camera", "theme", "show", "hide"};
+    return keys;
+}
+
+const std::vector<std::string>& lessonOverlayNames() {
+    static const std::vector<std::string> names = {"velocity", "momentum",       "spin",   "contact", "normal",
+                                                   "impulse",  "centre_of_mass", "labels", "time",    "energy"};
+    return names;
 }
 
 namespace {
@@ -201,6 +213,49 @@ BodyEntry readBody(const std::string& file, const toml::table& t, int index) {
     return e;
 }
 
+LessonRender readRender(const std::string& file, const toml::table& t) {
+    TableReader r(file, t, "render.", "");
+    r.rejectUnknownKeys(lessonRenderKeys(), "[render]");
+    LessonRender out;
+    out.from = r.number("from", "s");
+    out.to = r.number("to", "s");
+    if (out.from && out.to && !(*out.to > *out.from))
+        r.fail(r.node("to"), "to", "must be after 'from' (" + show(*out.from) + " s), found " + show(*out.to));
+    if ((out.fps = r.number("fps")) && !(*out.fps > 0 && *out.fps <= 1000))
+        r.fail(r.node("fps"), "fps", "must be greater than 0 and at most 1000, found " + show(*out.fps));
+    if ((out.slowMotion = r.number("slow_motion")) && !(*out.slowMotion >= 1 && *out.slowMotion <= 1000))
+        r.fail(r.node("slow_motion"), "slow_motion", "must be between 1 (normal speed) and 1000, found " + show(*out.slowMotion));
+    if ((out.slowWindow = r.number("slow_window", "s")) && !(*out.slowWindow > 0))
+        r.fail(r.node("slow_window"), "slow_window", "must be greater than 0 s, found " + show(*out.slowWindow));
+    if (const toml::node* n = r.node("camera")) {
+        const toml::array* a = n->as_array();
+        if (!a || a->size() != 4) r.fail(n, "camera", "expected 4 numbers [xmin, ymin, xmax, ymax] in m");
+        std::array<double, 4> c{};
+        for (int k = 0; k < 4; ++k) c[k] = r.numberAt(*a->get(k), "camera", "");
+        if (!(c[2] > c[0] && c[3] > c[1])) r.fail(n, "camera", "needs xmin < xmax and ymin < ymax");
+        out.camera = c;
+    }
+    out.theme = r.text("theme");
+    for (const char* key : {"show", "hide"}) {
+        const toml::node* n = r.node(key);
+        if (!n) continue;
+        const toml::array* a = n->as_array();
+        if (!a) r.fail(n, key, "expected a list of overlay names, e.g. [\"momentum\", \"centre_of_mass\"]");
+        for (size_t k = 0; k < a->size(); ++k) {
+            const auto name = a->get(k)->value<std::string>();
+            if (!name) r.fail(a->get(k), key, "expected overlay names in quotes");
+            const auto& names = lessonOverlayNames();
+            if (std::find(names.begin(), names.end(), *name) == names.end()) {
+                std::string msg = "unknown overlay \"" + *name + "\"";
+                if (auto sug = closestMatch(*name, names)) msg += "; did you mean \"" + *sug + "\"?";
+                r.fail(a->get(k), key, msg);
+            }
+            (std::string(key) == "show" ? out.show : out.hide).push_back(*name);
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
 Lesson parseLesson(const std::string& text, const std::string& path) {
@@ -237,6 +292,12 @@ Lesson parseLesson(const std::string& text, const std::string& path) {
         if (*d <= 0) top.fail(top.node("duration"), "duration", "must be greater than 0 s, found " + show(*d));
         lesson.settings.duration = *d;
         lesson.durationAt = where(*top.node("duration"));
+    }
+
+    if (const toml::node* renderNode = root.get("render")) {
+        const toml::table* rt = renderNode->as_table();
+        if (!rt) top.fail(renderNode, "render", "expected a [render] table, found " + typeName(*renderNode));
+        lesson.render = readRender(path, *rt);
     }
 
     const toml::node* bodiesNode = root.get("body");

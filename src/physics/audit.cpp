@@ -3,24 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "energy.hpp"
+
 namespace impulse {
-namespace {
-
-Vec2 momentum(const Body& b) { return b.isStatic ? Vec2::Zero() : Vec2(b.mass * b.velocity); }
-
-// Angular momentum about O: I w (spin) + r x m v (orbital). Spin counts only with rotation.
-double angularMomentum(const Body& b, const Vec2& O, bool rotation) {
-    if (b.isStatic) return 0.0;
-    return (rotation ? b.inertia * b.angularVelocity : 0.0) + cross(b.position - O, b.mass * b.velocity);
-}
-
-double kineticEnergy(const Body& b, bool rotation) {
-    if (b.isStatic) return 0.0;
-    return 0.5 * b.mass * b.velocity.squaredNorm() +
-           (rotation ? 0.5 * b.inertia * b.angularVelocity * b.angularVelocity : 0.0);
-}
-
-}  // namespace
 
 ConservationAudit auditCollision(const Body& b1Before, const Body& b2Before, const Body& b1After,
                                  const Body& b2After, const CollisionRecord& rec) {

@@ -1,0 +1,29 @@
+// The view: world metres (y up) to frame pixels (y down).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "physics/world.hpp"
+
+namespace impulse {
+
+struct Camera {
+    Vec2 centre = Vec2::Zero();  // m, world point at the frame's centre
+    double scale = 100;          // pixels per metre
+    int width = 1280, height = 720;
+
+    Vec2 toPixel(const Vec2& world) const {
+        return Vec2(0.5 * width + (world.x() - centre.x()) * scale, 0.5 * height - (world.y() - centre.y()) * scale);
+    }
+    double toPixels(double metres) const { return metres * scale; }
+};
+
+// Frames what moves over the given instants (every moving body's extent, with a margin), plus
+// the parts of static bodies near it; or exactly `window` (xmin, ymin, xmax, ymax) when given.
+// `reserveTop` and `reserveBottom` are fractions of the height kept free for readouts.
+Camera frameMotion(const SimulationResult& result, const std::vector<double>& times, int width, int height,
+                   const std::optional<std::array<double, 4>>& window);
+
+}  // namespace impulse

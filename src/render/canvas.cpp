@@ -1,0 +1,189 @@
+#include "canvas.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/glcorearb.h>
+
+#include <cmath>
+
+#include "embedded_shaders.hpp"
+#include "render_error.hpp"
+
+namespace impulse {
+
+namespace {
+
+enum Kind { kDisc = 0, kRing = 1, kBox = 2, kBoxOutline = 3, kSegment = 4, kArrowHead = 5, kGlyph = 6, kArc = 7, kHatched = 8 };
+
+GLuint compile(GLenum type, const char* source, const char* name) {
+    const GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &source, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048];
+        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        throw RenderError(std::string("shader ") + name + " does not compile: " + log);
+    }
+    return s;
+}
+
+}  // namespace
+
+Canvas::Canvas(int width, int height, const FontAtlas& font) : width_(width), height_(height), font_(font) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, kEmbedded_shape_vert, "shaders/shape.vert");
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, kEmbedded_shape_frag, "shaders/shape.frag");
+    program_ = glCreateProgram();
+    glAttachShader(program_, vs);
+    glAttachShader(program_, fs);
+    glLinkProgram(program_);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+    if (!ok) throw RenderError("the shape shaders do not link");
+    viewportLocation_ = glGetUniformLocation(program_, "u_viewport");
+
+    glGenVertexArrays(1, &vao_);
+    glBindVertexArray(vao_);
+    const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+    glGenBuffers(1, &quadVbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, quadVbo_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glGenBuffers(1, &instanceVbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, instanceVbo_);
+    for (int a = 0; a < 4; ++a) {
+        glEnableVertexAttribArray(1 + a);
+        glVertexAttribPointer(1 + a, 4, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                              reinterpret_cast<void*>(std::size_t(a) * 4 * sizeof(float)));
+        glVertexAttribDivisor(1 + a, 1);
+    }
+
+    glGenTextures(1, &atlasTexture_);
+    glBindTexture(GL_TEXTURE_2D, atlasTexture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, font.size(), font.size(), 0, GL_RED, GL_UNSIGNED_BYTE, font.pixels().data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    // Premultiplied colour: straight alpha would leave half-covered pixels too light.
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+Canvas::~Canvas() {
+    glDeleteTextures(1, &atlasTexture_);
+    glDeleteBuffers(1, &instanceVbo_);
+    glDeleteBuffers(1, &quadVbo_);
+    glDeleteVertexArrays(1, &vao_);
+    glDeleteProgram(program_);
+}
+
+void Canvas::clear(const Rgba& bg) {
+    instances_.clear();
+    glClearColor(bg.r, bg.g, bg.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void Canvas::add(const Vec2& c, const Vec2& half, double angle, int kind, double p1, double p2, const Rgba& color,
+                 std::array<float, 4> extra) {
+    instances_.push_back({{float(c.x()), float(c.y()), float(half.x()), float(half.y())},
+                          {float(angle), float(kind), float(p1), float(p2)},
+                          {color.r, color.g, color.b, color.a},
+                          {extra[0], extra[1], extra[2], extra[3]}});
+}
+
+void Canvas::disc(const Vec2& c, double r, const Rgba& color) { add(c, Vec2(r, r), 0, kDisc, r, 0, color); }
+
+void Canvas::ring(const Vec2& c, double r, double w, const Rgba& color) {
+    add(c, Vec2(r + w, r + w), 0, kRing, r, w, color);
+}
+
+void Canvas::box(const Vec2& c, const Vec2& half, double angle, const Rgba& color) {
+    add(c, half, angle, kBox, half.x(), half.y(), color);
+}
+
+void Canvas::boxOutline(const Vec2& c, const Vec2& half, double angle, double w, const Rgba& color) {
+    add(c, half + Vec2(w, w), angle, kBoxOutline, half.x(), half.y(), color, {float(w), 0, 0, 0});
+}
+
+void Canvas::hatchedBox(const Vec2& c, const Vec2& half, double angle, double spacing, const Rgba& color) {
+    add(c, half, angle, kHatched, half.x(), half.y(), color, {float(spacing), 0.45f, 0, 0});
+}
+
+void Canvas::line(const Vec2& a, const Vec2& b, double w, const Rgba& color) {
+    const Vec2 c = 0.5 * (a + b), h = 0.5 * (b - a);
+    const Vec2 half(std::abs(h.x()) + w, std::abs(h.y()) + w);
+    add(c, half, 0, kSegment, w, 0, color, {float(-h.x()), float(-h.y()), float(h.x()), float(h.y())});
+}
+
+void Canvas::arrow(const Vec2& a, const Vec2& b, double w, const Rgba& color) {
+    const Vec2 d = b - a;
+    const double len = d.norm();
+    if (len < 1.0) return;
+    const Vec2 u = d / len;
+    // The head: about 4.5 line widths long, but never more than 40% of the arrow.
+    const double head = std::min(4.5 * w + 4.0, 0.4 * len), halfWidth = 0.45 * head;
+    const Vec2 base = b - head * u;
+    line(a, base + 0.5 * w * u, w, color);
+    const double angle = std::atan2(u.y(), u.x());
+    const Vec2 centre = b - 0.5 * head * u;
+    add(centre, Vec2(0.5 * head, halfWidth), angle, kArrowHead, head, halfWidth, color);
+}
+
+void Canvas::arcArrow(const Vec2& c, double r, double start, double sweep, double w, const Rgba& color) {
+    if (std::abs(sweep) < 1e-3) return;
+    // Leave room for the head at the end of the sweep.
+    const double head = 4.5 * w + 4.0;
+    const double headAngle = std::min(std::abs(sweep) * 0.5, head / r) * (sweep > 0 ? 1 : -1);
+    add(c, Vec2(r + w, r + w), 0, kArc, r, w, color, {float(start), float(sweep - headAngle), 0, 0});
+    const double endAngle = start + sweep;
+    const Vec2 tip = c + r * Vec2(std::cos(endAngle), std::sin(endAngle));
+    const double baseAngle = endAngle - headAngle;
+    const Vec2 base = c + r * Vec2(std::cos(baseAngle), std::sin(baseAngle));
+    const Vec2 d = tip - base;
+    const double len = d.norm();
+    if (len < 1e-9) return;
+    add(0.5 * (tip + base), Vec2(0.5 * len, 0.45 * len), std::atan2(d.y(), d.x()), kArrowHead, len, 0.45 * len, color);
+}
+
+Vec2 Canvas::measure(const std::string& utf8, double size) const {
+    const double scale = size / font_.bakeSize();
+    double w = 0;
+    for (char32_t cp : decodeUtf8(utf8)) w += font_.glyph(cp).advance * scale;
+    return Vec2(w, font_.lineHeight() * scale);
+}
+
+void Canvas::text(const Vec2& topLeft, const std::string& utf8, double size, const Rgba& color) {
+    const double scale = size / font_.bakeSize();
+    double penX = topLeft.x();
+    const double baseline = topLeft.y() + font_.ascent() * scale;
+    for (char32_t cp : decodeUtf8(utf8)) {
+        const Glyph& g = font_.glyph(cp);
+        if (g.x1 > g.x0) {
+            const Vec2 c(penX + 0.5 * (g.x0 + g.x1) * scale, baseline + 0.5 * (g.y0 + g.y1) * scale);
+            const Vec2 half(0.5 * (g.x1 - g.x0) * scale, 0.5 * (g.y1 - g.y0) * scale);
+            add(c, half, 0, kGlyph, 0, 0, color, {g.u0, g.v0, g.u1, g.v1});
+        }
+        penX += g.advance * scale;
+    }
+}
+
+void Canvas::flush() {
+    if (instances_.empty()) return;
+    glUseProgram(program_);
+    glUniform2f(viewportLocation_, float(width_), float(height_));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, atlasTexture_);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, instanceVbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances_.size() * sizeof(Instance)), instances_.data(), GL_STREAM_DRAW);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(instances_.size()));
+    instances_.clear();
+}
+
+}  // namespace impulse

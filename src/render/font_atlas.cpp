@@ -1,0 +1,94 @@
+#include "font_atlas.hpp"
+
+#include <fstream>
+#include <iterator>
+
+#include <stb/stb_rect_pack.h>
+#include <stb/stb_truetype.h>
+
+#include "render_error.hpp"
+
+namespace impulse {
+
+namespace {
+
+// The code point ranges a collision lecture needs.
+struct Range {
+    char32_t first, last;
+};
+constexpr Range kRanges[] = {
+    {0x20, 0x7E},      // ASCII
+    {0xA0, 0xFF},      // Latin-1: °, ±, ·, ×, ², ³, ½
+    {0x391, 0x3C9},    // Greek: Δ, θ, λ, μ, π, ω
+    {0x2070, 0x209C},  // superscripts and subscripts: ⁺ ⁻ ₀ ₁ ₂ ₊ ₋
+    {0x2190, 0x21FF},  // arrows
+    {0x2212, 0x2212},  // minus sign
+    {0x22C5, 0x22C5},  // dot operator
+    {0xFFFD, 0xFFFD},  // replacement character
+};
+
+}  // namespace
+
+FontAtlas::FontAtlas(const std::string& ttfPath, float bakeSize) : bakeSize_(bakeSize) {
+    std::ifstream in(ttfPath, std::ios::binary);
+    if (!in) throw RenderError("cannot read the font " + ttfPath + " (install fonts-dejavu-core, or set 'font' in the theme)");
+    const std::vector<unsigned char> ttf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    stbtt_fontinfo info;
+    if (ttf.empty() || !stbtt_InitFont(&info, ttf.data(), stbtt_GetFontOffsetForIndex(ttf.data(), 0)))
+        throw RenderError("not a TrueType font: " + ttfPath);
+
+    pixels_.assign(std::size_t(size_) * size_, 0);
+    stbtt_pack_context pack;
+    if (!stbtt_PackBegin(&pack, pixels_.data(), size_, size_, 0, 2, nullptr))
+        throw RenderError("cannot start packing the glyph atlas");
+    stbtt_PackSetOversampling(&pack, 2, 2);  // smoother edges when scaled down
+    for (const Range& r : kRanges) {
+        const int count = int(r.last - r.first + 1);
+        std::vector<stbtt_packedchar> chars(count);
+        stbtt_PackFontRange(&pack, ttf.data(), 0, bakeSize, int(r.first), count, chars.data());
+        for (int i = 0; i < count; ++i) {
+            const char32_t cp = r.first + char32_t(i);
+            if (!stbtt_FindGlyphIndex(&info, int(cp))) continue;
+            float x = 0, y = 0;
+            stbtt_aligned_quad q;
+            stbtt_GetPackedQuad(chars.data(), size_, size_, i, &x, &y, &q, 0);
+            glyphs_[cp] = {q.s0, q.t0, q.s1, q.t1, q.x0, q.y0, q.x1, q.y1, chars[i].xadvance};
+        }
+    }
+    stbtt_PackEnd(&pack);
+    int ascent, descent, gap;
+    stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
+    const float scale = stbtt_ScaleForPixelHeight(&info, bakeSize);
+    ascent_ = ascent * scale;
+    lineHeight_ = (ascent - descent + gap) * scale;
+}
+
+const Glyph& FontAtlas::glyph(char32_t cp) const {
+    auto it = glyphs_.find(cp);
+    if (it != glyphs_.end()) return it->second;
+    return glyphs_.at(U'?');
+}
+
+std::u32string decodeUtf8(const std::string& s) {
+    std::u32string out;
+    for (size_t i = 0; i < s.size();) {
+        const unsigned char c = s[i];
+        int n = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
+        if (n < 0 || i + n >= s.size() + (n == 0 ? 1 : 0)) {
+            out.push_back(0xFFFD);
+            ++i;
+            continue;
+        }
+        char32_t cp = n == 0 ? c : (c & (0x3F >> n));
+        bool ok = true;
+        for (int k = 1; k <= n; ++k) {
+            if (i + k >= s.size() || (static_cast<unsigned char>(s[i + k]) >> 6) != 2) ok = false;
+            else cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+        }
+        out.push_back(ok ? cp : 0xFFFD);
+        i += ok ? n + 1 : 1;
+    }
+    return out;
+}
+
+}  // namespace impulse

@@ -1,0 +1,274 @@
+#include "frame_painter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "physics/energy.hpp"
+
+namespace impulse {
+
+namespace {
+
+std::string fixed(double x, int decimals) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(x) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : x);
+    return buf;
+}
+
+// 3 significant figures without exponent for everyday magnitudes.
+std::string sig3(double x) {
+    const double a = std::abs(x);
+    if (a < 5e-4) return "0";
+    const int decimals = a >= 100 ? 0 : a >= 10 ? 1 : a >= 1 ? 2 : 3;
+    return fixed(x, decimals);
+}
+
+// How long after an impact its vectors (n, p, impulses) stay on screen: a fifth of the
+// animation, between 0.1 s and 0.4 s of lesson time, and never past the same bodies' next impact.
+double impactShowTime(double span) { return std::clamp(0.2 * span, 0.1, 0.4); }
+
+// Text on a plate of the background colour, so it stays legible over lines and hatching.
+void plateText(Canvas& c, const Vec2& topLeft, const std::string& s, double size, const Rgba& color, Rgba plate) {
+    const Vec2 m = c.measure(s, size);
+    plate.a = 0.78f;
+    c.box(topLeft + 0.5 * m, 0.5 * m + Vec2(3, 1), 0, plate);
+    c.text(topLeft, s, size, color);
+}
+
+}  // namespace
+
+FramePainter::FramePainter(const Lesson& lesson, const SimulationResult& result, const Theme& theme,
+                           const Camera& camera, const RenderSettings& settings)
+    : lesson_(lesson), result_(result), theme_(theme), camera_(camera), settings_(settings) {
+    // Arrow scales fixed for the whole animation, so lengths compare across frames: the fastest
+    // body's arrow is a fifth of the frame height.
+    double vmax = 0, pmax = 0, jmax = 0, wmax = 0;
+    for (const Keyframe& k : result.keyframes)
+        for (const Body& b : k.bodies)
+            if (!b.isStatic) {
+                vmax = std::max(vmax, b.velocity.norm());
+                pmax = std::max(pmax, b.mass * b.velocity.norm());
+                wmax = std::max(wmax, std::abs(b.angularVelocity));
+            }
+    for (const CollisionRecord& c : result.collisions) jmax = std::max(jmax, std::abs(c.impulse));
+    const double arrowLength = 0.2 * camera.height;
+    velocityScale_ = vmax > 0 ? arrowLength / vmax : 0;
+    momentumScale_ = pmax > 0 ? arrowLength / pmax : 0;
+    impulseScale_ = jmax > 0 ? 0.16 * camera.height / jmax : 0;
+    maxSpin_ = wmax > 0 ? wmax : 1;
+}
+
+Rgba FramePainter::bodyColor(int i) const {
+    int moving = 0;  // colours go to moving bodies in lesson order
+    for (int k = 0; k < i; ++k) moving += lesson_.bodies[k].isStatic ? 0 : 1;
+    return theme_.bodies[size_t(moving) % theme_.bodies.size()];
+}
+
+void FramePainter::paint(Canvas& c, double t, bool slow) const {
+    c.clear(theme_.background);
+    const std::vector<Body> state = stateAt(result_, t);
+    grid(c);
+    bodies(c, state);
+    motionOverlays(c, state);
+    impactOverlays(c, t);
+    labels(c, state);
+    readouts(c, t, slow, state);
+    c.flush();
+}
+
+void FramePainter::grid(Canvas& c) const {
+    // The finest of 1, 2, 5 x 10^k m with at least 40 px (at 720 lines) between lines.
+    const double minStep = px(40) / camera_.scale;
+    double step = std::pow(10.0, std::floor(std::log10(minStep)));
+    for (double m : {1.0, 2.0, 5.0, 10.0})
+        if (m * step >= minStep) {
+            step *= m;
+            break;
+        }
+    const double halfW = 0.5 * camera_.width / camera_.scale, halfH = 0.5 * camera_.height / camera_.scale;
+    const double x0 = std::floor((camera_.centre.x() - halfW) / step), x1 = std::ceil((camera_.centre.x() + halfW) / step);
+    const double y0 = std::floor((camera_.centre.y() - halfH) / step), y1 = std::ceil((camera_.centre.y() + halfH) / step);
+    const double w = px(theme_.gridWidth);
+    for (double k = x0; k <= x1; ++k) {
+        const double x = camera_.toPixel(Vec2(k * step, 0)).x();
+        const bool major = std::fmod(std::abs(k), 5.0) == 0;
+        c.line(Vec2(x, 0), Vec2(x, camera_.height), w, major ? theme_.gridMajor : theme_.grid);
+    }
+    for (double k = y0; k <= y1; ++k) {
+        const double y = camera_.toPixel(Vec2(0, k * step)).y();
+        const bool major = std::fmod(std::abs(k), 5.0) == 0;
+        c.line(Vec2(0, y), Vec2(camera_.width, y), w, major ? theme_.gridMajor : theme_.grid);
+    }
+    // A scale bar, bottom right: one grid step, labelled.
+    const double len = step * camera_.scale;
+    const Vec2 end(camera_.width - px(24), camera_.height - px(28));
+    const Vec2 start = end - Vec2(len, 0);
+    c.line(start, end, px(3), theme_.text);
+    c.line(start - Vec2(0, px(6)), start + Vec2(0, px(6)), px(2), theme_.text);
+    c.line(end - Vec2(0, px(6)), end + Vec2(0, px(6)), px(2), theme_.text);
+    char label[32];
+    std::snprintf(label, sizeof label, step >= 1 ? "%.0f m" : step >= 0.01 ? "%.0f cm" : "%.0f mm",
+                  step >= 1 ? step : step >= 0.01 ? step * 100 : step * 1000);
+    const Vec2 size = c.measure(label, px(theme_.labelSize));
+    c.text(Vec2(0.5 * (start.x() + end.x()) - 0.5 * size.x(), end.y() - px(8) - size.y()), label, px(theme_.labelSize),
+           theme_.text);
+}
+
+void FramePainter::bodies(Canvas& c, const std::vector<Body>& state) const {
+    const double outline = px(theme_.outlineWidth);
+    for (size_t i = 0; i < state.size(); ++i) {
+        const Body& b = state[i];
+        const Vec2 centre = camera_.toPixel(b.position);
+        const double screenAngle = -b.angle;  // y points down on screen
+        if (const auto* circle = std::get_if<Circle>(&b.shape)) {
+            const double r = camera_.toPixels(circle->radius);
+            c.disc(centre, r, b.isStatic ? theme_.staticBody : bodyColor(int(i)));
+            c.ring(centre, r - 0.5 * outline, outline, theme_.outline);
+            // A spoke, so that spin is visible.
+            const Vec2 tip = centre + (r - outline) * Vec2(std::cos(screenAngle), std::sin(screenAngle));
+            c.line(centre, tip, outline, theme_.outline);
+        } else {
+            const Vec2 half = std::get<Box>(b.shape).halfExtents() * camera_.scale;
+            if (b.isStatic) c.hatchedBox(centre, half, screenAngle, px(12), theme_.staticBody);
+            else c.box(centre, half, screenAngle, bodyColor(int(i)));
+            c.boxOutline(centre, half - Vec2(0.5 * outline, 0.5 * outline), screenAngle, outline, theme_.outline);
+            if (!b.isStatic) {
+                // A marker from the centre toward the local +x face, so rotation is visible.
+                const Vec2 tip = centre + 0.6 * half.x() * Vec2(std::cos(screenAngle), std::sin(screenAngle));
+                c.line(centre, tip, outline, theme_.outline);
+                c.disc(centre, 1.6 * outline, theme_.outline);
+            }
+        }
+    }
+}
+
+void FramePainter::motionOverlays(Canvas& c, const std::vector<Body>& state) const {
+    const Overlays& o = settings_.overlays;
+    const double w = px(theme_.arrowWidth);
+    for (const Body& b : state) {
+        if (b.isStatic) continue;
+        const Vec2 centre = camera_.toPixel(b.position);
+        const Vec2 flipY(1, -1);
+        if (o.momentum)
+            c.arrow(centre, centre + (b.mass * b.velocity).cwiseProduct(flipY) * momentumScale_, w, theme_.momentum);
+        if (o.velocity) c.arrow(centre, centre + b.velocity.cwiseProduct(flipY) * velocityScale_, w, theme_.velocity);
+        if (o.spin && std::abs(b.angularVelocity) > 1e-9) {
+            const double r = camera_.toPixels(boundingRadius(b.shape)) + px(12);
+            // Counter-clockwise in the world is counter-clockwise on screen: a negative screen sweep.
+            const double sweep = -std::copysign(0.4 * M_PI + 1.1 * M_PI * std::abs(b.angularVelocity) / maxSpin_,
+                                                b.angularVelocity);
+            c.arcArrow(centre, r, -0.5 * M_PI - 0.5 * sweep, sweep, 0.8 * w, theme_.spin);
+        }
+    }
+    if (o.centreOfMass) {
+        double m = 0;
+        Vec2 sum = Vec2::Zero();
+        for (const Body& b : state)
+            if (!b.isStatic) m += b.mass, sum += b.mass * b.position;
+        if (m > 0) {
+            const Vec2 p = camera_.toPixel(sum / m);
+            c.ring(p, px(7), px(2), theme_.centreOfMass);
+            c.line(p - Vec2(px(11), 0), p + Vec2(px(11), 0), px(2), theme_.centreOfMass);
+            c.line(p - Vec2(0, px(11)), p + Vec2(0, px(11)), px(2), theme_.centreOfMass);
+        }
+    }
+}
+
+void FramePainter::impactOverlays(Canvas& c, double t) const {
+    const Overlays& o = settings_.overlays;
+    if (!o.contact && !o.normal && !o.impulse) return;
+    const double span = std::max(1e-9, (settings_.to.value_or(t) - settings_.from.value_or(0)));
+    const double w = px(theme_.arrowWidth);
+    const Vec2 flipY(1, -1);
+    const auto& all = result_.collisions;
+    for (size_t k = 0; k < all.size(); ++k) {
+        const CollisionRecord& rec = all[k];
+        double until = rec.time + impactShowTime(span);
+        for (size_t m = k + 1; m < all.size(); ++m) {
+            const bool shared = all[m].body1 == rec.body1 || all[m].body1 == rec.body2 || all[m].body2 == rec.body1 ||
+                                all[m].body2 == rec.body2;
+            if (shared && all[m].time > rec.time) {
+                until = std::min(until, all[m].time);
+                break;
+            }
+        }
+        if (t < rec.time || t >= until) continue;
+        Vec2 point = rec.points[0].point;
+        if (rec.pointCount == 2 && rec.impulse != 0)
+            point = (rec.points[0].j * rec.points[0].point + rec.points[1].j * rec.points[1].point) / rec.impulse;
+        const Vec2 p = camera_.toPixel(point);
+        const double axis = px(52);
+        const double labelSize = px(theme_.labelSize);
+        if (o.impulse && impulseScale_ > 0) {
+            // Body 1 receives j n, body 2 -j n: equal and opposite, drawn from the contact point.
+            const Vec2 J = (rec.impulse * rec.normal).cwiseProduct(flipY) * impulseScale_;
+            Rgba faint = theme_.impulse;
+            faint.a *= 0.6f;  // under n and p, which are drawn on top
+            c.arrow(p, p + J, 1.3 * w, faint);
+            c.arrow(p, p - J, 1.3 * w, faint);
+            plateText(c, p + J + Vec2(px(6), px(2)), "j n", labelSize, theme_.impulse, theme_.background);
+            plateText(c, p - J + Vec2(px(6), px(2)), "−j n", labelSize, theme_.impulse, theme_.background);
+        }
+        if (o.normal) {
+            const Vec2 n = rec.normal.cwiseProduct(flipY), tan = rec.tangent.cwiseProduct(flipY);
+            c.line(p - axis * n, p + axis * n, px(1.5), theme_.normal);
+            c.arrow(p, p + axis * n, 0.7 * w, theme_.normal);
+            c.arrow(p, p + axis * tan, 0.7 * w, theme_.tangent);
+            plateText(c, p + (axis + px(8)) * n - Vec2(0.3 * labelSize, 0.6 * labelSize), "n", labelSize, theme_.normal,
+                      theme_.background);
+            plateText(c, p + (axis + px(8)) * tan - Vec2(0.3 * labelSize, 0.6 * labelSize), "p", labelSize,
+                      theme_.tangent, theme_.background);
+        }
+        if (o.contact) {
+            for (int k = 0; k < rec.pointCount; ++k) {
+                const Vec2 q = camera_.toPixel(rec.points[k].point);
+                c.disc(q, px(5.5), theme_.background);
+                c.disc(q, px(4), theme_.contact);
+            }
+        }
+    }
+}
+
+void FramePainter::labels(Canvas& c, const std::vector<Body>& state) const {
+    if (!settings_.overlays.labels) return;
+    const double size = px(theme_.labelSize);
+    for (size_t i = 0; i < state.size(); ++i) {
+        const Body& b = state[i];
+        // Above the body, clear of it: the label never covers what it names.
+        const Vec2 centre = camera_.toPixel(b.position);
+        const double top = centre.y() - camera_.toPixels(boundingRadius(b.shape)) - px(8);
+        std::string line1 = lesson_.names[i];
+        std::string line2;
+        if (!b.isStatic) line2 = "m = " + sig3(b.mass) + " kg   |v| = " + sig3(b.velocity.norm()) + " m/s";
+        const Vec2 s1 = c.measure(line1, size), s2 = c.measure(line2, 0.85 * size);
+        const double height = s1.y() + (line2.empty() ? 0 : s2.y());
+        double y = top - height - (settings_.overlays.spin ? px(14) : 0);
+        if (b.isStatic) y = centre.y() - 0.5 * s1.y();  // static bodies are named on themselves
+        plateText(c, Vec2(centre.x() - 0.5 * s1.x(), y), line1, size, theme_.text, theme_.background);
+        if (!line2.empty())
+            plateText(c, Vec2(centre.x() - 0.5 * s2.x(), y + s1.y()), line2, 0.85 * size, theme_.mutedText,
+                      theme_.background);
+    }
+}
+
+void FramePainter::readouts(Canvas& c, double t, bool slow, const std::vector<Body>& state) const {
+    const double size = px(theme_.readoutSize);
+    const double margin = px(18);
+    const Vec2 title = c.measure(lesson_.title, px(theme_.titleSize));
+    c.text(Vec2(0.5 * (camera_.width - title.x()), px(10)), lesson_.title, px(theme_.titleSize), theme_.text);
+    if (settings_.overlays.time) {
+        std::string s = "t = " + fixed(t, 3) + " s";
+        if (slow) s += "   (slow motion ×1/" + sig3(settings_.slowMotion) + ")";
+        c.text(Vec2(margin, px(10)), s, size, theme_.text);
+    }
+    if (settings_.overlays.energy) {
+        double ke = 0;
+        Vec2 p = Vec2::Zero();
+        for (const Body& b : state) ke += kineticEnergy(b, result_.models.rotation), p += momentum(b);
+        const std::string s = "KE = " + sig3(ke) + " J     p = (" + sig3(p.x()) + ", " + sig3(p.y()) + ") kg·m/s";
+        c.text(Vec2(margin, camera_.height - margin - c.measure(s, size).y()), s, size, theme_.text);
+    }
+}
+
+}  // namespace impulse

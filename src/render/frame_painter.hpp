@@ -1,0 +1,39 @@
+// Draws one frame of a lesson: the grid, the bodies at time t, and the overlays a lecture needs.
+// Reads the simulation; never changes it.
+#pragma once
+
+#include "camera.hpp"
+#include "canvas.hpp"
+#include "lesson/lesson.hpp"
+#include "render_settings.hpp"
+#include "theme.hpp"
+
+namespace impulse {
+
+class FramePainter {
+public:
+    FramePainter(const Lesson& lesson, const SimulationResult& result, const Theme& theme, const Camera& camera,
+                 const RenderSettings& settings);
+
+    // `slow`: the frame is in a slowed stretch (shown in the time readout).
+    void paint(Canvas& canvas, double t, bool slow) const;
+
+private:
+    void grid(Canvas& c) const;
+    void bodies(Canvas& c, const std::vector<Body>& state) const;
+    void impactOverlays(Canvas& c, double t) const;
+    void motionOverlays(Canvas& c, const std::vector<Body>& state) const;
+    void labels(Canvas& c, const std::vector<Body>& state) const;
+    void readouts(Canvas& c, double t, bool slow, const std::vector<Body>& state) const;
+    Rgba bodyColor(int i) const;
+    double px(double sizeAt720) const { return sizeAt720 * camera_.height / 720.0; }
+
+    const Lesson& lesson_;
+    const SimulationResult& result_;
+    const Theme& theme_;
+    Camera camera_;
+    RenderSettings settings_;
+    double velocityScale_ = 1, momentumScale_ = 1, impulseScale_ = 1, maxSpin_ = 1;  // pixels per unit
+};
+
+}  // namespace impulse

@@ -1,0 +1,22 @@
+#include "render_settings.hpp"
+
+namespace impulse {
+
+bool setOverlay(Overlays& o, const std::string& name, bool on) {
+    bool* field = name == "velocity"         ? &o.velocity
+                  : name == "momentum"       ? &o.momentum
+                  : name == "spin"           ? &o.spin
+                  : name == "contact"        ? &o.contact
+                  : name == "normal"         ? &o.normal
+                  : name == "impulse"        ? &o.impulse
+                  : name == "centre_of_mass" ? &o.centreOfMass
+                  : name == "labels"         ? &o.labels
+                  : name == "time"           ? &o.time
+                  : name == "energy"         ? &o.energy
+                                             : nullptr;
+    if (!field) return false;
+    *field = on;
+    return true;
+}
+
+}  // namespace impulse

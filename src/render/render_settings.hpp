@@ -1,0 +1,40 @@
+// What `impulse render` is asked to do: options from the lesson's [render] table and the
+// command line, in one struct (the command line wins).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace impulse {
+
+// The overlays a lecture can switch on and off, by the names used in lessons and on the
+// command line.
+struct Overlays {
+    bool velocity = true;       // velocity arrows at each centre
+    bool momentum = false;      // momentum arrows (m v)
+    bool spin = true;           // curved arrows for angular velocity
+    bool contact = true;        // the contact point at impact
+    bool normal = true;         // the line of action n and its perpendicular p at impact
+    bool impulse = true;        // the equal and opposite impulses at impact
+    bool centreOfMass = false;  // the system's centre of mass
+    bool labels = true;         // body names with mass and speed
+    bool time = true;           // the time readout
+    bool energy = true;         // kinetic energy and momentum readout
+};
+
+// Sets one overlay by name (the names of lessonOverlayNames()); false if the name is unknown.
+bool setOverlay(Overlays& o, const std::string& name, bool on);
+
+struct RenderSettings {
+    int width = 1280, height = 720;
+    double fps = 30;
+    std::optional<double> from, to;  // s; defaults around the collisions
+    double slowMotion = 1;           // > 1: lesson time runs this many times slower near impacts
+    double slowWindow = 0.1;         // s of lesson time either side of an impact that is slowed
+    Overlays overlays;
+    std::string theme = "light";     // light, dark, or a theme file
+    std::optional<std::array<double, 4>> camera;  // xmin, ymin, xmax, ymax (m); default: automatic
+};
+
+}  // namespace impulse

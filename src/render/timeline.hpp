@@ -1,0 +1,26 @@
+// Which lesson instants become frames.
+#pragma once
+
+#include <vector>
+
+#include "physics/world.hpp"
+#include "render_settings.hpp"
+
+namespace impulse {
+
+struct Timeline {
+    double from = 0, to = 0;       // s
+    std::vector<double> times;     // the instant of each frame, increasing
+};
+
+// Defaults around the collisions: a lesson that starts touching begins a little before the
+// impact (the bodies' straight approach, extrapolated back); one that starts apart begins at
+// t = 0; it ends at the lesson's duration, or a while after the last collision. At `fps` frames
+// per second of lesson time, both ends included; near impacts (within slowWindow) lesson time
+// runs `slowMotion` times slower. Throws RenderError on an empty range or bad rate.
+Timeline makeTimeline(const SimulationResult& result, const RenderSettings& s, std::optional<double> duration);
+
+// The default time range, before any simulation beyond it is run (uses the first run).
+std::pair<double, double> defaultTimeRange(const SimulationResult& result, std::optional<double> duration);
+
+}  // namespace impulse
