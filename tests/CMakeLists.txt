@@ -28,3 +28,14 @@ target_compile_definitions(cli_tests PRIVATE
   IMPULSE_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 add_dependencies(cli_tests impulse)
 doctest_discover_tests(cli_tests)
+
+# The renderer: real frames (small), checked for what they must show.
+add_executable(render_tests main.cpp test_render.cpp)
+pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
+target_link_libraries(render_tests PRIVATE impulse_render doctest::doctest PkgConfig::STB_TESTS)
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(render_tests PRIVATE
+  IMPULSE_EXE="$<TARGET_FILE:impulse>"
+  IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
+add_dependencies(render_tests impulse)
+doctest_discover_tests(render_tests)
