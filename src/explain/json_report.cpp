@@ -5,7 +5,9 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json pair(const Vec2& v) { return json::array({v.x(), v.y()}); }
+// -0.0 prints as "-0.0" in JSON; the sign of a zero carries no meaning here.
+double clean(double x) { return x == 0 ? 0.0 : x; }
+json pair(const Vec2& v) { return json::array({clean(v.x()), clean(v.y())}); }
 
 const char* stopName(StopReason r) {
     switch (r) {

@@ -13,7 +13,12 @@ std::string shapeText(const Body& b) {
     return "box " + num(x.width) + " x " + num(x.height) + " m";
 }
 
-std::string degrees(double radians) { return num(radians * 180.0 / M_PI) + " deg"; }
+// In (-180, 180]: a body that has turned several times is shown at its current orientation.
+std::string degrees(double radians) {
+    double d = std::remainder(radians * 180.0 / M_PI, 360.0);
+    if (d <= -180.0) d += 360.0;
+    return num(d) + " deg";
+}
 
 std::string featureText(ContactFeature f, const std::string& n1, const std::string& n2) {
     switch (f) {
@@ -222,6 +227,9 @@ private:
             s.lines.push_back(terms + " = " + num(pt.invMass1 + pt.invMass2 + pt.angular1 + pt.angular2, "1/kg"));
             if (c.pointCount == 1 && !c.friction)
                 s.lines.push_back("  j = " + num(pt.numerator) + " / " + num(pt.denominator) + " = " + num(pt.j, "N s"));
+            else if (c.pointCount == 1)
+                s.lines.push_back("  (without friction j would be " + num(pt.numerator) + " / " +
+                                  num(pt.invMass1 + pt.invMass2 + pt.angular1 + pt.angular2) + "; friction changes it below)");
         }
         if (c.joint) {
             const JointSolve& js = *c.joint;
@@ -240,12 +248,17 @@ private:
                               num(f.stickingImpulse, "N s") + "; the limit is mu |j| = " + num(f.limit, "N s") + ".");
             s.lines.push_back(f.sticking ? "  Within the limit: the contact sticks (no sliding after)."
                                          : "  Beyond the limit: the contact slides, friction = mu |j| against the sliding.");
+            if (f.energyCapped)
+                s.lines.push_back("  Newton's restitution with this much friction would create energy here (Kane's "
+                                  "paradox): the friction impulse is cut to the largest share that does not.");
             if (c.pointCount == 1) {
-                s.lines.push_back("  j = " + num(c.points[0].j, "N s") + ",  jt = " + num(c.points[0].jt, "N s") +
-                                  " (along p)");
+                s.lines.push_back("  Normal and tangential impulse solved together: j = " + num(c.points[0].j, "N s") +
+                                  ",  jt = " + num(c.points[0].jt, "N s") + " (along p)");
             }
+            s.lines.push_back("Body 1 receives j n + jt p, body 2 receives -(j n + jt p) (equal and opposite).");
+        } else {
+            s.lines.push_back("j < 0: body 1 receives j n, body 2 receives -j n (equal and opposite).");
         }
-        s.lines.push_back("j < 0: body 1 receives j n, body 2 receives -j n (equal and opposite).");
     }
 
     void after(const CollisionRecord& c, const std::string& tag) {

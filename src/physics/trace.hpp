@@ -50,6 +50,7 @@ struct FrictionTrace {
     bool sticking = false;         // true: tangential relative velocity brought to zero
     double stickingImpulse = 0;    // the tangential impulse sticking would need (N s)
     double limit = 0;              // mu |j|
+    bool energyCapped = false;     // the friction impulse was reduced so that no energy is gained
 };
 
 // The lecture's first method for two frictionless balls: momentum and restitution along n in
