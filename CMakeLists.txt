@@ -109,3 +109,10 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# Benchmarks print their figures; they are not tests (these machines are too noisy to time).
+add_executable(render_bench bench/render_bench.cpp)
+target_link_libraries(render_bench PRIVATE impulse_render PkgConfig::STB)
+target_include_directories(render_bench PRIVATE src)
+target_compile_definitions(render_bench PRIVATE IMPULSE_LESSONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lessons")
+set_target_properties(render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
