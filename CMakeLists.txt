@@ -32,6 +32,7 @@ add_library(impulse_physics STATIC
   src/physics/local_frame.cpp
   src/physics/time_of_impact.cpp
   src/physics/pivot_contact.cpp
+  src/physics/resting_contact.cpp
   src/physics/world.cpp)
 target_include_directories(impulse_physics PUBLIC src)
 target_link_libraries(impulse_physics PUBLIC Eigen3::Eigen)

@@ -322,23 +322,22 @@ TEST_CASE("friction: two equal spinning discs, oblique, conserve momentum and an
 // a = 1, b = 0.5.
 // Normal rows: K = [[A, B], [B, A]], A = 1/m + a^2/I = 3.4, B = 1/m - a^2/I = -1.4; both points
 // approach at vn = 0.1, so lambda_k = (1 + e) vn / (A + B) = 0.15 / 2 = 0.075: j_k = -0.075,
-// J = -0.15. After: V = (vx, 0.05), w = 0. Centre of pressure c = bottom middle, arm (0, -b).
-// Friction acts at c (arm (0, -b), torque b F) and the normal rows are re-solved, alternating
-// until both settle (collision_response.cpp). With F the total friction impulse (along x, on
-// the box) and N >= 0 the extra normal impulse at the front corner (arm (+a, -b), torque a N),
-// the back corner separating, the final state satisfies, with 1/I = 2.4:
-//   Vx = vx + F,  Vy = 0.05 + N,  w = 2.4 (b F + a N) = 1.2 F + 2.4 N,
-//   front corner at rest along n:  Vy + w a = 0  =>  0.05 + 1.2 F + 3.4 N = 0,
-// and either sticking (bottom face not slipping: Vx + w b = 0 => vx + 1.6 F + 1.2 N = 0) with
-// |F| <= mu (0.15 + N), or sliding with F = -mu (0.15 + N).
-//   vx = 0.1 sticks:  1.6 F + 1.2 N = -0.1, 1.2 F + 3.4 N = -0.05  =>  N = 0.01, F = -0.07
-//                     (|F| = 0.07 <= 0.5 * 0.16 = 0.08);
-//   vx = 4 slides:    F = -0.075 - 0.5 N, 0.05 + 3.4 N - 0.09 - 0.6 N = 0  =>  N = 1/70,
-//                     F = -0.075 - 1/140 (sticking would need far more).
-// In both the back corner separates: Vy - w a = 0.05 + N - 1.2 F - 2.4 N > 0.
+// J = -0.15. After: V = (vx, 0.05), w = 0.
+// Coulomb friction acts at each corner, within mu times that corner's own normal impulse
+// (friction_impulse.hpp). Impulses on the box: front corner (arm (+a, -b)): (tf, lf), back
+// corner (arm (-a, -b)): (tb, lb), with l >= 0 upward, t along x; T = tf + tb. Then, with
+// 1/I = 2.4 and r x P = rx Py - ry Px:
+//   Vx = vx + T,  Vy = -0.1 + lf + lb,  w = 2.4 (a lf - a lb + b T)   (both arms have ry = -b),
+// both corners approach at 0.1, so restitution asks each to leave upward at e 0.1 = 0.05:
+//   front: Vy + w a = 0.05,  back: Vy - w a = 0.05   =>  lf + lb = 0.15,  w = 0,  lf - lb = -b T.
+// Sliding (friction at the limit at both corners, against the slip): T = -mu (lf + lb) = -0.075,
+//   lf - lb = 0.0375: lf = 0.09375, lb = 0.05625; Vx = vx - 0.075 (still sliding if vx > 0.075).
+// Sticking (the bottom face stops: Vx + w b = 0 with w = 0): T = -vx, allowed while
+//   |T| <= mu (lf + lb) = 0.075: for vx = 0.05, lf - lb = 0.025: lf = 0.0875, lb = 0.0625.
+// In both, the box leaves without spin, both corners separating at 0.05.
 // ---------------------------------------------------------------------------------------------
 namespace {
-void checkBoxLanding(double vx, double F, double N, bool expectSticking) {
+void checkBoxLanding(double vx, double T, double lf, double lb, bool expectSticking) {
     CAPTURE(vx);
     const double m = 1.0, a = 1.0, b = 0.5, I = 5.0 / 12.0, e = 0.5, mu = 0.5, vy = -0.1;
     const std::vector<Body> bodies = {makeDynamicBody(Box{2 * a, 2 * b}, m, Vec2(0, b + 0.05), 0, Vec2(vx, vy), 0),
@@ -355,34 +354,34 @@ void checkBoxLanding(double vx, double F, double N, bool expectSticking) {
     CHECK(c.normal.y() == doctest::Approx(-1.0).epsilon(1e-12));
     REQUIRE(c.friction.has_value());
     CHECK(c.friction->sticking == expectSticking);
-    CHECK(c.friction->limit == doctest::Approx(mu * (0.15 + N)).epsilon(1e-9));
+    CHECK(c.friction->limit == doctest::Approx(mu * (lf + lb)).epsilon(1e-9));
     if (!expectSticking) CHECK(std::abs(c.friction->stickingImpulse) > c.friction->limit);
+    else CHECK(c.friction->stickingImpulse == doctest::Approx(T).epsilon(1e-9));
 
-    const double Vx = vx + F / m, Vy = 0.05 + N / m, w = (b * F + a * N) / I;
+    const double Vx = vx + T / m, Vy = vy + (lf + lb) / m, w = (a * lf - a * lb + b * T) / I;
+    CHECK(std::abs(w) < 1e-12);
     CHECK(c.after[0].velocity.x() == doctest::Approx(Vx).epsilon(1e-9));
     CHECK(c.after[0].velocity.y() == doctest::Approx(Vy).epsilon(1e-9));
-    CHECK(c.after[0].angularVelocity == doctest::Approx(w).epsilon(1e-9));
-    CHECK(Vy - w * a > 0);  // the back corner separates
+    CHECK(std::abs(c.after[0].angularVelocity - w) < 1e-9);
 
     const int front = c.points[0].point.x() > c.points[1].point.x() ? 0 : 1;
     const PointTrace &pf = c.points[front], &pb = c.points[1 - front];
     CHECK(pf.point.x() == doctest::Approx(vx * 0.5 + a).epsilon(kTight));
     CHECK(pb.point.x() == doctest::Approx(vx * 0.5 - a).epsilon(kTight));
-    // Normal impulses: -0.075 at each from restitution, plus -N at the front.
-    CHECK(pf.j == doctest::Approx(-0.075 - N).epsilon(1e-9));
-    CHECK(pb.j == doctest::Approx(-0.075).epsilon(1e-9));
-    CHECK(pf.jt + pb.jt == doctest::Approx(F).epsilon(1e-9));
-    CHECK(c.impulse == doctest::Approx(-0.15 - N).epsilon(1e-9));
-    CHECK(std::abs(pf.jt + pb.jt) <= mu * std::abs(c.impulse) + 1e-12);
-    // No contact point approaches the floor after: the front at rest along n, the back separating.
-    CHECK(std::abs(pf.vnAfter) < 1e-9);
-    CHECK(pb.vnAfter == doctest::Approx(-(Vy - w * a)).epsilon(1e-9));
-    // Sticking leaves no slip at either corner (both at the same height: Vx + w b).
+    // The box is body 1 with n = (0, -1): an upward impulse l on it is j = -l.
+    CHECK(pf.j == doctest::Approx(-lf).epsilon(1e-9));
+    CHECK(pb.j == doctest::Approx(-lb).epsilon(1e-9));
+    CHECK(pf.jt + pb.jt == doctest::Approx(T).epsilon(1e-9));
+    for (const PointTrace* pt : {&pf, &pb}) CHECK(std::abs(pt->jt) <= mu * std::abs(pt->j) + 1e-12);
+    CHECK(c.impulse == doctest::Approx(-(lf + lb)).epsilon(1e-9));
+    // Both corners leave the floor at e 0.1 = 0.05 (vn < 0: separating).
+    CHECK(pf.vnAfter == doctest::Approx(-0.05).epsilon(1e-9));
+    CHECK(pb.vnAfter == doctest::Approx(-0.05).epsilon(1e-9));
     if (expectSticking) {
         CHECK(std::abs(pf.vtAfter) < 1e-9);
         CHECK(std::abs(pb.vtAfter) < 1e-9);
     } else {
-        CHECK(pf.vtAfter == doctest::Approx(Vx + w * b).epsilon(1e-9));
+        CHECK(pf.vtAfter == doctest::Approx(Vx).epsilon(1e-9));
     }
     CHECK(c.audit.energyBefore == doctest::Approx(kinetic(m, Vec2(vx, vy), I, 0)).epsilon(1e-12));
     CHECK(c.audit.energyAfter == doctest::Approx(kinetic(m, Vec2(Vx, Vy), I, w)).epsilon(1e-9));
@@ -392,17 +391,14 @@ void checkBoxLanding(double vx, double F, double N, bool expectSticking) {
 }  // namespace
 
 TEST_CASE("friction: a box lands flat while sliding (two-point contact)") {
-    SUBCASE("vx = 4: slides, F = -0.075 - 1/140, N = 1/70") { checkBoxLanding(4.0, -0.075 - 1.0 / 140, 1.0 / 70, false); }
-    SUBCASE("vx = 0.1: sticks, F = -0.07, N = 0.01") { checkBoxLanding(0.1, -0.07, 0.01, true); }
+    SUBCASE("vx = 4: slides, T = -0.075") { checkBoxLanding(4.0, -0.075, 0.09375, 0.05625, false); }
+    SUBCASE("vx = 0.1: still slides, T = -0.075") { checkBoxLanding(0.1, -0.075, 0.09375, 0.05625, false); }
+    SUBCASE("vx = 0.05: sticks, T = -0.05") { checkBoxLanding(0.05, -0.05, 0.0875, 0.0625, true); }
 }
 
-// The sticking landing of case 4 (vx = 0.1): friction stops the bottom middle (Vx + w b = 0.0375
-// - 0.075 * 0.5 = 0), then the re-solve lifts the front corner by lambda_f = 0.025 / 3.4 = 1/136,
-// adding w += 2.4 / 136 and so Vx + w b = 0.5 * 2.4 / 136 = 0.00882 m/s of slip at both corners
-// (same arm height), while the record says "sticking" (trace.hpp: tangential relative velocity
-// brought to zero) and friction had capacity left (|jt| = 0.0625 < mu |J| = 0.075 + mu/136).
+// The sticking landing (vx = 0.05 of case 4): no corner may slip afterwards.
 TEST_CASE("friction: a box landing flat that sticks ends with its contact not slipping") {
-    const std::vector<Body> bodies = {makeDynamicBody(Box{2, 1}, 1.0, Vec2(0, 0.55), 0, Vec2(0.1, -0.1), 0),
+    const std::vector<Body> bodies = {makeDynamicBody(Box{2, 1}, 1.0, Vec2(0, 0.55), 0, Vec2(0.05, -0.1), 0),
                                       makeStaticBody(Box{40, 1}, Vec2(0, -0.5), 0)};
     WorldSettings ws;
     ws.restitution = 0.5;
@@ -461,5 +457,50 @@ TEST_CASE("friction: a box corner on the floor never gains energy") {
             }
         }
         CHECK(impacts >= 3000);
+    }
+}
+
+// Resting on a rough face (resting_contact.hpp): sliding decelerates at mu g, a box stops and is
+// held, a ball spins up until it rolls.
+TEST_CASE("friction: resting bodies slide to a stop (box) or into rolling (disc)") {
+    const double g = 9.81, mu = 0.4;
+    WorldSettings ws;
+    ws.gravity = Vec2(0, -g);
+    ws.friction = mu;
+    ws.restitution = 0.0;
+    ws.duration = 3.0;
+    SUBCASE("a box sliding at 2 m/s on the floor stops after v^2 / (2 mu g), at t = v / (mu g)") {
+        // Placed resting on the floor (bottom at y = 0) moving along it.
+        const std::vector<Body> bodies = {makeDynamicBody(Box{0.4, 0.2}, 1.0, Vec2(0, 0.1), 0, Vec2(2, 0), 0),
+                                          makeStaticBody(Box{40, 1}, Vec2(0, -0.5), 0)};
+        const SimulationResult r = simulate(bodies, ws);
+        const Body& end = r.keyframes.back().bodies[0];
+        CHECK(end.position.x() == doctest::Approx(4.0 / (2 * mu * g)).epsilon(1e-12));
+        CHECK(end.velocity.norm() == 0.0);
+        const double tStop = 2.0 / (mu * g);
+        // The keyframe at the stop: the slip reaches zero exactly then.
+        bool found = false;
+        for (const Keyframe& k : r.keyframes)
+            if (std::abs(k.time - tStop) < 1e-12) found = true;
+        CHECK(found);
+        // Half-way in time, the closed form x = v t - mu g t^2 / 2.
+        const double th = 0.5 * tStop;
+        CHECK(stateAt(r, th)[0].position.x() == doctest::Approx(2 * th - 0.5 * mu * g * th * th).epsilon(1e-12));
+    }
+    SUBCASE("a disc sliding without spin rolls from t = v0 / (3 mu g) at 2 v0 / 3") {
+        // Disc: I = m r^2 / 2. Sliding: v' = -mu g, w' = -(m r f) / I with f = -mu g: w' = 2 mu g / r
+        // (counter-clockwise... the slip v - r w falls at mu g + r (2 mu g / r) = 3 mu g), so the
+        // slip 3 m/s ends at t = 1 / (mu g) with v = v0 - mu g t = 2 v0 / 3 = 2 m/s, rolling
+        // clockwise for motion to +x: here w = -v/r in the lecture's sign convention.
+        const double v0 = 3.0, r = 0.2;
+        const std::vector<Body> bodies = {makeDynamicBody(Circle{r}, 1.0, Vec2(0, r), 0, Vec2(v0, 0), 0),
+                                          makeStaticBody(Box{40, 1}, Vec2(0, -0.5), 0)};
+        const SimulationResult res = simulate(bodies, ws);
+        const Body& end = res.keyframes.back().bodies[0];
+        CHECK(end.velocity.x() == doctest::Approx(2.0 * v0 / 3.0).epsilon(1e-12));
+        CHECK(end.angularVelocity == doctest::Approx(-2.0 * v0 / 3.0 / r).epsilon(1e-12));
+        const double tRoll = v0 / (3 * mu * g);
+        const double xRoll = v0 * tRoll - 0.5 * mu * g * tRoll * tRoll;
+        CHECK(end.position.x() == doctest::Approx(xRoll + 2.0 * v0 / 3.0 * (3.0 - tRoll)).epsilon(1e-12));
     }
 }

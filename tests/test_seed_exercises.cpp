@@ -6,6 +6,8 @@
 
 #include "physics/collide.hpp"
 #include "physics/collision_response.hpp"
+#include "physics/audit.hpp"
+#include "physics/restitution_impulse.hpp"
 #include "physics/world.hpp"
 
 using namespace impulse;
@@ -106,4 +108,44 @@ TEST_CASE("exercise 7.2: spinning box hits a box at a corner") {
     CHECK(c.after[1].angularVelocity == doctest::Approx(5.0).epsilon(1e-12));
     CHECK(c.models.rotation);
     CHECK(c.audit.conserved);
+}
+
+TEST_CASE("the conservation audit catches a wrong answer, not only unbalanced totals") {
+    // Exercise 7.2 resolved, then audited again with one thing wrong at a time.
+    std::vector<Body> bodies = exercise72();
+    Body b1 = bodies[0], b2 = bodies[1];
+    const Body b1Before = b1, b2Before = b2;
+    ResponseSettings rs;
+    rs.restitution = 0.5;
+    rs.models.rotation = true;
+    const CollisionRecord rec = resolveCollision(b1, b2, collide(b1Before, b2Before, 1e-9), rs);
+    REQUIRE(auditCollision(b1Before, b2Before, b1, b2, rec).conserved);
+    SUBCASE("a light body's velocity off while a heavy one's momentum dominates the totals") {
+        // 1e12 kg at 10 m/s onto 1 kg at rest, e = 1: the light ball leaves at 20 m/s. Report 10
+        // instead: the total momentum is off by 10 in 1e13, within round-off of the totals.
+        Body heavy = makeDynamicBody(Circle{1}, 1e12, Vec2(0, 0), 0, Vec2(10, 0), 0);
+        Body light = makeDynamicBody(Circle{1}, 1.0, Vec2(2, 0), 0, Vec2::Zero(), 0);
+        const Body heavyBefore = heavy, lightBefore = light;
+        ResponseSettings elastic;
+        elastic.restitution = 1.0;
+        const CollisionRecord r = resolveCollision(heavy, light, collide(heavy, light, 1e-9), elastic);
+        REQUIRE(light.velocity.x() == doctest::Approx(20.0).epsilon(1e-9));
+        REQUIRE(auditCollision(heavyBefore, lightBefore, heavy, light, r).conserved);
+        Body wrong = light;
+        wrong.velocity.x() = 10.0;
+        const ConservationAudit a = auditCollision(heavyBefore, lightBefore, heavy, wrong, r);
+        CHECK(a.momentumError <= 1e-10 * 1e13);  // the totals alone would not notice
+        CHECK_FALSE(a.conserved);
+    }
+    SUBCASE("an impulse that balances but breaks Newton's restitution law") {
+        // Half the impulse applied consistently to both: momentum balances, restitution does not.
+        CollisionRecord half = rec;
+        Body h1 = b1Before, h2 = b2Before;
+        half.points[0].j *= 0.5;
+        applyImpulse(h1, h2, half.points[0].j * half.normal, half.points[0].point, true);
+        PointTrace after = half.points[0];
+        measurePoint(after, h1, h2, half.normal, true);
+        half.points[0].vnAfter = after.vn;
+        CHECK_FALSE(auditCollision(b1Before, b2Before, h1, h2, half).conserved);
+    }
 }

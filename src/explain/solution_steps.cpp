@@ -109,7 +109,9 @@ private:
         {
             SolutionStep& s = step(tag + "the instant of impact");
             if (c.time == 0) s.lines.push_back(n1 + " and " + n2 + " touch at the start (t = 0).");
-            else {
+            else if (k > 0) {
+                s.lines.push_back(n1 + " and " + n2 + " collide at t = " + num(c.time, "s") + ".");
+            } else {
                 std::string how = c.models.gravity ? "along their parabolas under gravity" : "in straight lines";
                 if (rot) how += ", spinning";
                 s.lines.push_back(n1 + " and " + n2 + " first touch at t = " + num(c.time, "s") +
@@ -128,7 +130,7 @@ private:
         }
         {
             SolutionStep& s = step(tag + "the line of action");
-            s.lines.push_back("Contact: " + featureText(c.points[0].feature, n1, n2) + ".");
+            if (c.pointCount == 1) s.lines.push_back("Contact: " + featureText(c.points[0].feature, n1, n2) + ".");
             if (c.pointCount == 2)
                 s.lines.push_back("Face on face: two contact points, " + vec(c.points[0].point, "m") + " and " +
                                   vec(c.points[1].point, "m") + ", solved together.");
@@ -147,7 +149,9 @@ private:
                               vec(c.localFrame->v2After, "m/s"));
             s.lines.push_back("Impulse:      v1+ = " + vec(c.after[0].velocity, "m/s") + ", v2+ = " +
                               vec(c.after[1].velocity, "m/s"));
-            s.lines.push_back("Largest difference: " + num(c.localFrame->maxDifference, "m/s") + " (round-off).");
+            const double scale = std::max(c.before[0].velocity.norm(), c.before[1].velocity.norm());
+            s.lines.push_back("Largest difference: " + num(c.localFrame->maxDifference, "m/s") +
+                              (c.localFrame->maxDifference <= 1e-9 * scale ? " (round-off)." : " (the methods disagree!)"));
         }
         audit(c, tag);
     }
@@ -236,7 +240,8 @@ private:
             s.lines.push_back("Both points together (impulse magnitudes L1 = -j1, L2 = -j2 >= 0):");
             s.lines.push_back("  [" + num(js.K[0][0]) + "  " + num(js.K[0][1]) + "] [L1]   [" + num(js.b[0]) + "]");
             s.lines.push_back("  [" + num(js.K[1][0]) + "  " + num(js.K[1][1]) + "] [L2] = [" + num(js.b[1]) + "]");
-            s.lines.push_back("  a point whose impulse would pull is dropped and separates freely;");
+            if (!js.active[0] || !js.active[1])
+                s.lines.push_back("  a point whose impulse would pull, or that already separates, takes none;");
             for (int k = 0; k < 2; ++k)
                 s.lines.push_back("  j" + std::to_string(k + 1) + " = " + num(c.points[k].j, "N s") +
                                   (js.active[k] ? "" : "  (this point separates by itself)"));
@@ -290,7 +295,7 @@ private:
         SolutionStep& s = step(tag + "conservation check");
         if (a.externalImpulse == Vec2::Zero()) {
             s.lines.push_back("Momentum      before " + vec(a.momentumBefore) + ", after " + vec(a.momentumAfter) +
-                              " kg m/s  (conserved)");
+                              " kg m/s" + (a.conserved ? "  (conserved)" : ""));
         } else {
             s.lines.push_back("Momentum      before " + vec(a.momentumBefore) + ", after " + vec(a.momentumAfter) +
                               " kg m/s; the static body gave " + vec(a.externalImpulse, "N s"));

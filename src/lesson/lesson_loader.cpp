@@ -47,6 +47,17 @@ std::string show(double x) {
     return s.str();
 }
 
+// The ranges the solver is built for: beyond them double precision runs out (1/m overflows,
+// squared speeds overflow, tolerances underflow) and an answer could be silently wrong.
+constexpr double kMinLength = 1e-9, kMaxLength = 1e9;       // m
+constexpr double kMinMass = 1e-15, kMaxMass = 1e15;         // kg
+constexpr double kMaxPosition = 1e12;                       // m from the origin
+constexpr double kMaxSpeed = 1e9;                           // m/s, rad/s, m/s^2
+
+std::string rangeText(double lo, double hi, const std::string& unit) {
+    return "between " + show(lo) + " and " + show(hi) + " " + unit;
+}
+
 std::string typeName(const toml::node& n) {
     switch (n.type()) {
         case toml::node_type::string: return "a string";
@@ -174,6 +185,8 @@ BodyEntry readBody(const std::string& file, const toml::table& t, int index) {
         const auto radius = r.number("radius", "m");
         if (!radius) r.fail(nullptr, "radius", "missing required key 'radius' (m) for a circle");
         if (*radius <= 0) r.fail(r.node("radius"), "radius", "must be greater than 0 m, found " + show(*radius));
+        if (*radius < kMinLength || *radius > kMaxLength)
+            r.fail(r.node("radius"), "radius", "must be " + rangeText(kMinLength, kMaxLength, "m") + ", found " + show(*radius));
         shape = Circle{*radius};
     } else if (*shapeName == "box") {
         if (r.node("radius")) r.fail(r.node("radius"), "radius", "'radius' is for circles; a box takes 'size'");
@@ -182,6 +195,10 @@ BodyEntry readBody(const std::string& file, const toml::table& t, int index) {
         if (size->x() <= 0 || size->y() <= 0)
             r.fail(r.node("size"), "size", "width and height must be greater than 0 m, found [" + show(size->x()) +
                                                ", " + show(size->y()) + "]");
+        for (double x : {size->x(), size->y()})
+            if (x < kMinLength || x > kMaxLength)
+                r.fail(r.node("size"), "size", "width and height must be " + rangeText(kMinLength, kMaxLength, "m") +
+                                                   ", found " + show(x));
         shape = Box{size->x(), size->y()};
     } else {
         std::string msg = "unknown shape \"" + *shapeName + "\" (use \"circle\" or \"box\")";
@@ -195,6 +212,12 @@ BodyEntry readBody(const std::string& file, const toml::table& t, int index) {
     const double angle = r.number("angle", "degrees").value_or(0.0) * kDegree;
     const auto velocity = r.pair("velocity", "[vx, vy] in m/s");
     const auto spin = r.number("angular_velocity", "rad/s");
+    if (position->norm() > kMaxPosition)
+        r.fail(r.node("position"), "position", "must be within " + show(kMaxPosition) + " m of the origin");
+    if (velocity && velocity->norm() > kMaxSpeed)
+        r.fail(r.node("velocity"), "velocity", "must be at most " + show(kMaxSpeed) + " m/s");
+    if (spin && std::abs(*spin) > kMaxSpeed)
+        r.fail(r.node("angular_velocity"), "angular_velocity", "must be at most " + show(kMaxSpeed) + " rad/s");
     const auto mass = r.number("mass", "kg");
 
     BodyEntry e{*name, {}, where(t), r.node("position")};
@@ -208,6 +231,8 @@ BodyEntry readBody(const std::string& file, const toml::table& t, int index) {
     } else {
         if (!mass) r.fail(nullptr, "mass", "missing required key 'mass' (kg); or set static = true for a wall or floor");
         if (*mass <= 0) r.fail(r.node("mass"), "mass", "must be greater than 0 kg, found " + show(*mass));
+        if (*mass < kMinMass || *mass > kMaxMass)
+            r.fail(r.node("mass"), "mass", "must be " + rangeText(kMinMass, kMaxMass, "kg") + ", found " + show(*mass));
         e.body = makeDynamicBody(shape, *mass, *position, angle, velocity.value_or(Vec2::Zero()), spin.value_or(0.0));
     }
     return e;
@@ -283,7 +308,10 @@ Lesson parseLesson(const std::string& text, const std::string& path) {
         lesson.settings.restitution = *e;
         lesson.restitutionGiven = true;
     }
-    if (auto g = top.pair("gravity", "[gx, gy] in m/s^2")) lesson.settings.gravity = *g;
+    if (auto g = top.pair("gravity", "[gx, gy] in m/s^2")) {
+        if (g->norm() > kMaxSpeed) top.fail(top.node("gravity"), "gravity", "must be at most " + show(kMaxSpeed) + " m/s^2");
+        lesson.settings.gravity = *g;
+    }
     if (auto mu = top.number("friction")) {
         if (*mu < 0) top.fail(top.node("friction"), "friction", "must be 0 or more, found " + show(*mu));
         lesson.settings.friction = *mu;

@@ -43,9 +43,42 @@ ConservationAudit auditCollision(const Body& b1Before, const Body& b2Before, con
                           (rot ? std::max(std::abs(b1Before.isStatic ? 0 : b1Before.inertia * b1Before.angularVelocity),
                                           std::abs(b2Before.isStatic ? 0 : b2Before.inertia * b2Before.angularVelocity))
                                : 0.0);
+    // Each body against its own impulses.
+    Vec2 P = Vec2::Zero();
+    double torque1 = 0, torque2 = 0;
+    for (int k = 0; k < rec.pointCount; ++k) {
+        const PointTrace& pt = rec.points[k];
+        const Vec2 Pk = pt.j * rec.normal + pt.jt * rec.tangent;
+        P += Pk;
+        torque1 += cross(pt.point - b1Before.position, Pk);
+        torque2 -= cross(pt.point - b2Before.position, Pk);
+    }
+    const auto bodyError = [&](const Body& before, const Body& after, const Vec2& impulse, double torque) {
+        if (before.isStatic) return 0.0;
+        const double scale = std::max({(before.mass * before.velocity).norm(), (before.mass * after.velocity).norm(),
+                                       impulse.norm(), 1e-300});
+        double err = (before.mass * (after.velocity - before.velocity) - impulse).norm() / scale;
+        if (rot) {
+            const double arm = boundingRadius(before.shape);
+            const double angularScale = std::max({std::abs(before.inertia * before.angularVelocity),
+                                                  std::abs(before.inertia * after.angularVelocity), arm * scale, 1e-300});
+            err = std::max(err, std::abs(before.inertia * (after.angularVelocity - before.angularVelocity) - torque) /
+                                    angularScale);
+        }
+        return err;
+    };
+    a.impulseError = std::max(bodyError(b1Before, b1After, P, torque1), bodyError(b2Before, b2After, -P, torque2));
+    if (!rec.friction) {
+        for (int k = 0; k < rec.pointCount; ++k) {
+            const PointTrace& pt = rec.points[k];
+            if (pt.j == 0 || pt.vn <= 0) continue;
+            a.restitutionError = std::max(a.restitutionError, std::abs(pt.vnAfter + rec.restitution * pt.vn) / pt.vn);
+        }
+    }
     const double eps = 1e-10;
     a.conserved = a.momentumError <= eps * pScale && a.angularMomentumError <= eps * lScale &&
-                  a.energyLost >= -eps * std::max(a.energyBefore, 1e-300);
+                  a.energyLost >= -eps * std::max(a.energyBefore, 1e-300) && a.impulseError <= 1e-9 &&
+                  a.restitutionError <= 1e-9;
     return a;
 }
 

@@ -45,50 +45,16 @@ void solveImpulses(CollisionRecord& rec, const Body& b1, const Body& b2, const R
         if (rec.models.friction) rec.friction = frictionalImpulse(pt, b1, b2, rec.normal, e, s.friction);
     } else {
         rec.joint = solveTwoPoints(rec.points, b1, b2, rec.normal, e, rec.models.rotation);
+        if (rec.models.friction) rec.friction = frictionTwoPoints(rec.points, b1, b2, rec.normal, e, s.friction);
     }
 }
 
-// Phase: apply the impulses. Two-point friction acts at the centre of pressure; its torque can
-// tip one point into the face, so the normal rows are solved again (non-penetration only) and
-// friction again, alternating until the slip and the normal impulses settle. The friction
-// total stays within mu times the normal total throughout.
-void applyImpulses(CollisionRecord& rec, Body& b1, Body& b2, const ResponseSettings& s) {
-    const bool rot = rec.models.rotation;
+// Phase: apply the impulses found.
+void applyImpulses(CollisionRecord& rec, Body& b1, Body& b2) {
     for (int k = 0; k < rec.pointCount; ++k) {
         const PointTrace& pt = rec.points[k];
-        applyImpulse(b1, b2, pt.j * rec.normal + pt.jt * rec.tangent, pt.point, rot);
+        applyImpulse(b1, b2, pt.j * rec.normal + pt.jt * rec.tangent, pt.point, rec.models.rotation);
     }
-    if (rec.pointCount != 2 || !rec.models.friction) return;
-    double jtTotal = 0;
-    for (int iter = 0; iter < 100; ++iter) {
-        const double J = rec.points[0].j + rec.points[1].j;
-        if (J == 0) break;
-        const Vec2 c = (rec.points[0].j * rec.points[0].point + rec.points[1].j * rec.points[1].point) / J;
-        double stop = 0;  // the tangential impulse that would stop the slip at c now
-        FrictionTrace ft = frictionAtCentre(stop, b1, b2, c, rec.normal, J, s.friction);
-        const double target = std::clamp(jtTotal + ft.stickingImpulse, -ft.limit, ft.limit);
-        const double delta = target - jtTotal;
-        jtTotal = target;
-        ft.stickingImpulse = jtTotal + (ft.stickingImpulse - delta);  // what sticking needed in all
-        ft.sticking = std::abs(ft.stickingImpulse) <= ft.limit;
-        rec.friction = ft;
-        applyImpulse(b1, b2, delta * rec.tangent, c, rot);
-        std::array<PointTrace, 2> again = rec.points;
-        for (auto& pt : again) measurePoint(pt, b1, b2, rec.normal, rot);
-        double dJ = 0;
-        if (again[0].vn > 0 || again[1].vn > 0) {
-            solveTwoPoints(again, b1, b2, rec.normal, 0.0, rot);
-            for (int k = 0; k < 2; ++k) {
-                applyImpulse(b1, b2, again[k].j * rec.normal, again[k].point, rot);
-                rec.points[k].j += again[k].j;
-                dJ += std::abs(again[k].j);
-            }
-        }
-        if (std::abs(delta) + dJ <= 1e-14 * std::abs(J)) break;
-    }
-    // Share the friction between the points in proportion to their normal impulses.
-    const double J = rec.points[0].j + rec.points[1].j;
-    for (auto& pt : rec.points) pt.jt = J != 0 ? jtTotal * pt.j / J : 0.0;
 }
 
 // Phase: what the contact points do after, and the measured coefficient of restitution.
@@ -119,7 +85,7 @@ CollisionRecord resolveCollision(Body& b1, Body& b2, const Manifold& m, const Re
 
     measureContacts(rec, b1, b2, m);
     solveImpulses(rec, b1, b2, s);
-    applyImpulses(rec, b1, b2, s);
+    applyImpulses(rec, b1, b2);
     measureAfter(rec, b1, b2);
 
     recordState(rec.after, b1, b2);

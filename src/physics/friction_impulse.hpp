@@ -4,6 +4,8 @@
 #include "body.hpp"
 #include "trace.hpp"
 
+#include <array>
+
 namespace impulse {
 
 // Single contact point: normal and tangential impulse solved together (Brach's algebraic
@@ -15,10 +17,13 @@ namespace impulse {
 // Overwrites pt.j, pt.jt and pt.denominator (= numerator / j) with the frictional solution.
 FrictionTrace frictionalImpulse(PointTrace& pt, const Body& b1, const Body& b2, const Vec2& n, double e, double mu);
 
-// Two-point manifold: after the normal impulses (total J at the centre of pressure c),
-// a tangential impulse at c that stops sliding there, clamped to mu |J|.
-// Returns the trace and the impulse (along p, on body 1) to apply at `centre`.
-FrictionTrace frictionAtCentre(double& jt, const Body& b1, const Body& b2, const Vec2& centre, const Vec2& n,
-                               double totalJ, double mu);
+// Two contact points (a face on a face): normal and friction impulses of both points solved
+// together, each point's friction within mu times its own normal impulse (Coulomb at each
+// corner). Projected Gauss-Seidel on the 4 unknowns, alternating the order of the points each
+// sweep and run to convergence (1e-14), from the frictionless solution already in pts[k].j.
+// Points that separate at the start take no impulse. Overwrites pts[k].j and pts[k].jt. If the
+// result would gain energy (Kane's paradox), mu is cut to the largest value that gains none.
+FrictionTrace frictionTwoPoints(std::array<PointTrace, 2>& pts, const Body& b1, const Body& b2, const Vec2& n,
+                                double e, double mu);
 
 }  // namespace impulse

@@ -2,12 +2,13 @@
 
 namespace impulse {
 
-Body advanced(const Body& body, const Vec2& accel, double dt) {
+Body advanced(const Body& body, const Acceleration& accel, double dt) {
     Body b = body;
     if (b.isStatic) return b;
-    b.position = body.position + body.velocity * dt + 0.5 * accel * dt * dt;
-    b.velocity = body.velocity + accel * dt;
-    b.angle = body.angle + body.angularVelocity * dt;
+    b.position = body.position + body.velocity * dt + 0.5 * accel.linear * dt * dt;
+    b.velocity = body.velocity + accel.linear * dt;
+    b.angle = body.angle + body.angularVelocity * dt + 0.5 * accel.angular * dt * dt;
+    b.angularVelocity = body.angularVelocity + accel.angular * dt;
     return b;
 }
 

@@ -1,6 +1,8 @@
 #include "restitution_impulse.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace impulse {
 
@@ -61,33 +63,48 @@ JointSolve solveTwoPoints(std::array<PointTrace, 2>& pts, const Body& b1, const 
             js.K[k][l] = b1.invMass + b2.invMass + b1.invInertia * c1[k] * c1[l] + b2.invInertia * c2[k] * c2[l];
     for (int k = 0; k < 2; ++k) js.b[k] = requiredChange(pts[k].vn, e);
 
+    // Only points that approach (or rest, to round-off) may take impulse: pushing a point that
+    // is already separating could add energy. Should such a point approach afterwards, the event
+    // loop measures it again at the same instant and resolves it then.
+    const double vScale = std::max(std::abs(pts[0].vn), std::abs(pts[1].vn));
+    const bool allowed[2] = {pts[0].vn > -1e-12 * vScale, pts[1].vn > -1e-12 * vScale};
     const auto& K = js.K;
     const auto& b = js.b;
-    double lambda[2] = {0, 0};
+    // Round-off allowance for the sign tests, so a solution on the boundary between two active
+    // sets is not rejected by both.
+    const double eps = 1e-12 * std::max({std::abs(b[0]), std::abs(b[1]), 1e-300});
+    struct Candidate {
+        double l0, l1;
+        std::array<bool, 2> active;
+    };
+    std::vector<Candidate> candidates;
     const double det = K[0][0] * K[1][1] - K[0][1] * K[1][0];
-    const double scale = K[0][0] * K[1][1];
-    // Both points active: K lambda = b.
-    bool solved = false;
-    if (det > 1e-12 * scale) {
-        const double l0 = (b[0] * K[1][1] - b[1] * K[0][1]) / det;
-        const double l1 = (b[1] * K[0][0] - b[0] * K[1][0]) / det;
-        if (l0 >= 0 && l1 >= 0) lambda[0] = l0, lambda[1] = l1, js.active = {true, true}, solved = true;
-    }
-    // One point active, the other separating at least as fast as required.
-    for (int k = 0; k < 2 && !solved; ++k) {
-        const int o = 1 - k;
-        const double lk = b[k] / K[k][k];
-        if (lk >= 0 && K[o][k] * lk - b[o] >= 0) {
-            lambda[k] = lk;
-            js.active[k] = true;
-            solved = true;
+    if (allowed[0] && allowed[1] && det > 1e-12 * K[0][0] * K[1][1])
+        candidates.push_back({(b[0] * K[1][1] - b[1] * K[0][1]) / det, (b[1] * K[0][0] - b[0] * K[1][0]) / det, {true, true}});
+    for (int k = 0; k < 2; ++k)
+        if (allowed[k]) {
+            const double lk = b[k] / K[k][k];
+            candidates.push_back(k == 0 ? Candidate{lk, 0, {true, false}} : Candidate{0, lk, {false, true}});
         }
-    }
-    // A singular K (points that coincide) with both wanting impulse: share it equally, which
-    // gives the same velocities as any other split (the rows are identical).
-    if (!solved && b[0] > 0 && b[1] > 0) {
-        lambda[0] = lambda[1] = 0.5 * std::max(b[0], b[1]) / K[0][0];
-        js.active = {true, true};
+    candidates.push_back({0, 0, {false, false}});
+    // The violation of a candidate: negative impulses, and allowed points left approaching
+    // faster than restitution permits (w = K lambda - b < 0). A positive definite K has exactly one
+    // candidate with none; round-off may leave only near misses, so the smallest is taken.
+    double best = INFINITY;
+    double lambda[2] = {0, 0};
+    for (const Candidate& c : candidates) {
+        const double l[2] = {c.l0, c.l1};
+        double violation = 0;
+        for (int k = 0; k < 2; ++k) {
+            violation = std::max(violation, -l[k]);
+            if (allowed[k]) violation = std::max(violation, -(K[k][0] * l[0] + K[k][1] * l[1] - b[k]));
+        }
+        if (violation < best - eps) {
+            best = violation;
+            lambda[0] = std::max(0.0, l[0]), lambda[1] = std::max(0.0, l[1]);
+            js.active = c.active;
+        }
+        if (best <= eps) break;
     }
     for (int k = 0; k < 2; ++k) pts[k].j = -lambda[k];
     return js;

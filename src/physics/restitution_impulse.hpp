@@ -19,8 +19,9 @@ void restitutionImpulse(PointTrace& pt, const Body& b1, const Body& b2, const Ve
 // Two contact points solved together, so the result does not depend on their order:
 // find lambda >= 0 (lambda_k = -j_k) with w = K lambda - b >= 0 and lambda . w = 0, where
 // w_k is how much faster than required point k separates. The 2x2 linear complementarity
-// problem is solved exactly by trying the four active sets (K is positive definite, so
-// exactly one fits).
+// problem is solved exactly by trying the active sets (K is positive definite, so exactly one
+// fits; within round-off, the one that fits best). A point already separating takes no impulse
+// (that could add energy); the event loop deals with it if it comes to approach.
 JointSolve solveTwoPoints(std::array<PointTrace, 2>& pts, const Body& b1, const Body& b2, const Vec2& n,
                           double e, bool rotation);
 

@@ -13,31 +13,38 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct PairMotion {
     const Body& a;
-    const Vec2& accA;
+    const Acceleration& accA;
     const Body& b;
-    const Vec2& accB;
+    const Acceleration& accB;
 
     double separationAt(double t) const { return separation(advanced(a, accA, t), advanced(b, accB, t)); }
 
-    // Longest step from t that cannot close more than the separation d (see the header).
+    // Longest step from t that cannot close more than the separation d (see the header): no
+    // point approaches faster than V + A dt, with the spins' angular accelerations in A.
     double safeStep(double t, double d) const {
-        const Vec2 vRel = (b.velocity + accB * t) - (a.velocity + accA * t);
-        const double spin = std::abs(a.angularVelocity) * boundingRadius(a.shape) +
-                            std::abs(b.angularVelocity) * boundingRadius(b.shape);
+        const Vec2 vRel = (b.velocity + accB.linear * t) - (a.velocity + accA.linear * t);
+        const double ra = boundingRadius(a.shape), rb = boundingRadius(b.shape);
+        const double spin = std::abs(a.angularVelocity + accA.angular * t) * ra +
+                            std::abs(b.angularVelocity + accB.angular * t) * rb;
         const double V = vRel.norm() + spin;
-        const double A = (accB - accA).norm();
+        const double A = (accB.linear - accA.linear).norm() + std::abs(accA.angular) * ra + std::abs(accB.angular) * rb;
         if (V == 0 && A == 0) return kInf;
-        // Positive root of A dt^2 / 2 + V dt = d, in the form that does not cancel.
-        return 2.0 * d / (V + std::sqrt(V * V + 2.0 * A * d));
+        if (A == 0) return d / V;
+        // Positive root of A dt^2 / 2 + V dt = d, in the form that does not cancel (hypot: no
+        // overflow or underflow of V^2 at extreme speeds).
+        return 2.0 * d / (V + std::hypot(V, std::sqrt(2.0 * A * d)));
     }
 };
 
-// Illinois regula falsi on a bracket with f(lo) > 0 >= f(hi).
-double refineRoot(const PairMotion& m, double lo, double flo, double hi, double fhi) {
+// Illinois regula falsi on a bracket with f(lo) > 0 >= f(hi), until the bracket is below
+// 1e-15 s (relative 4e-16 late on) and the gap at lo is within half the touching tolerance
+// (at extreme speeds a 1e-15 s bracket can still hold a gap larger than the tolerance).
+double refineRoot(const PairMotion& m, double lo, double flo, double hi, double fhi, double tolerance) {
     int side = 0;
     for (int i = 0; i < 400; ++i) {
         const double width = hi - lo;
-        if (width <= std::max(1e-15, 4e-16 * std::abs(hi))) break;
+        if (width <= std::max(1e-15, 4e-16 * std::abs(hi)) && flo <= 0.5 * tolerance) break;
+        if (width <= 4e-16 * std::abs(hi)) break;  // nothing narrower is representable
         double t = (flo * hi - fhi * lo) / (flo - fhi);
         if (!(t > lo && t < hi) || i % 8 == 7) t = 0.5 * (lo + hi);  // keep a bisection safeguard
         const double f = m.separationAt(t);
@@ -56,7 +63,7 @@ double refineRoot(const PairMotion& m, double lo, double flo, double hi, double 
 
 }  // namespace
 
-std::optional<double> timeOfImpact(const Body& a, const Vec2& accA, const Body& b, const Vec2& accB,
+std::optional<double> timeOfImpact(const Body& a, const Acceleration& accA, const Body& b, const Acceleration& accB,
                                    double horizon, const ToiSettings& s) {
     const PairMotion m{a, accA, b, accB};
     double t = 0.0;
@@ -73,7 +80,7 @@ std::optional<double> timeOfImpact(const Body& a, const Vec2& accA, const Body& 
             if (h > horizon || i > 200) return std::nullopt;
             const double dh = m.separationAt(h);
             if (dh < -s.tolerance) {
-                if (lastApartT > 0) return refineRoot(m, lastApartT, lastApartD, h, dh);
+                if (lastApartT > 0) return refineRoot(m, lastApartT, lastApartD, h, dh, s.tolerance);
                 return 0.0;  // they dig in at once: a contact now
             }
             if (dh > s.tolerance) {
@@ -90,7 +97,7 @@ std::optional<double> timeOfImpact(const Body& a, const Vec2& accA, const Body& 
         if (!(t + step <= horizon)) return std::nullopt;  // no contact possible before the horizon
         const double tn = t + step;
         const double dn = m.separationAt(tn);
-        if (dn <= 0) return refineRoot(m, t, d, tn, dn);
+        if (dn <= 0) return refineRoot(m, t, d, tn, dn, s.tolerance);
         t = tn, d = dn;
         if (d > s.tolerance) continue;
         // Within the touching tolerance: probe ahead for the crossing.
@@ -98,7 +105,7 @@ std::optional<double> timeOfImpact(const Body& a, const Vec2& accA, const Body& 
         double lastT = t, lastD = d;
         for (int k = 0; k < 60 && t + h <= horizon; ++k, h *= 2.0) {
             const double tp = t + h, dp = m.separationAt(tp);
-            if (dp <= 0) return refineRoot(m, lastT, lastD, tp, dp);
+            if (dp <= 0) return refineRoot(m, lastT, lastD, tp, dp, s.tolerance);
             if (dp > 4 * s.tolerance) break;  // they pass by (a graze): keep advancing
             lastT = tp, lastD = dp;
         }
@@ -108,7 +115,7 @@ std::optional<double> timeOfImpact(const Body& a, const Vec2& accA, const Body& 
             const double tp = t + h;
             if (!(tp <= horizon)) return std::nullopt;
             const double dp = m.separationAt(tp);
-            if (dp <= 0) return refineRoot(m, t, d, tp, dp);
+            if (dp <= 0) return refineRoot(m, t, d, tp, dp, s.tolerance);
             t = tp, d = dp;
         }
     }
@@ -123,12 +130,10 @@ double escapeTime(const Body& a, const Vec2& accA, const Body& b, const Vec2& ac
     // |x(t)| >= acc t^2/2 - v t - p, and >= v t - p when acc = 0: both exceed R past these times.
     if (acc > 0) return (v + std::sqrt(v * v + 2.0 * acc * (p + R))) / acc;
     if (v > 0) return (p + R) / v;
-    // No relative translation: only spin can bring them together. Within one turn of the
-    // slower spinner every relative orientation of a periodic motion has been seen.
-    const double w = std::max(std::abs(a.angularVelocity), std::abs(b.angularVelocity));
-    const double wMin = std::min(std::abs(a.angularVelocity), std::abs(b.angularVelocity));
-    if (w == 0) return 0.0;
-    return 2.0 * M_PI / (wMin > 0 ? wMin : w) + 2.0 * M_PI / w;
+    // No relative translation: only spin can bring them together, and with incommensurate
+    // spins their relative orientation never repeats, so no finite bound is known.
+    if (p > R) return 0.0;
+    return std::numeric_limits<double>::infinity();
 }
 
 }  // namespace impulse

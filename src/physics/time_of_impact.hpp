@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "body.hpp"
+#include "motion.hpp"
 
 namespace impulse {
 
@@ -24,11 +25,16 @@ struct ToiSettings {
 //
 // If the bodies touch at t = 0 (just after a collision, or sliding), the search first moves
 // to where they are apart again.
-std::optional<double> timeOfImpact(const Body& a, const Vec2& accA, const Body& b, const Vec2& accB,
+std::optional<double> timeOfImpact(const Body& a, const Acceleration& accA, const Body& b, const Acceleration& accB,
                                    double horizon, const ToiSettings& settings);
+inline std::optional<double> timeOfImpact(const Body& a, const Vec2& accA, const Body& b, const Vec2& accB,
+                                          double horizon, const ToiSettings& settings) {
+    return timeOfImpact(a, Acceleration{accA, 0}, b, Acceleration{accB, 0}, horizon, settings);
+}
 
 // A time after which the two bounding circles can never overlap again (relative motion
-// x(t) = x0 + v t + a t^2/2), or +inf when they never separate for good.
+// x(t) = x0 + v t + a t^2/2), or +inf when that is not known (bodies that only spin near each
+// other: their relative orientations need not repeat), leaving the horizon to the duration.
 double escapeTime(const Body& a, const Vec2& accA, const Body& b, const Vec2& accB);
 
 }  // namespace impulse

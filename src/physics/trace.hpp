@@ -71,6 +71,12 @@ struct ConservationAudit {
     double energyBefore = 0, energyAfter = 0, energyLost = 0;           // J
     double momentumError = 0;                // |dP - external|
     double angularMomentumError = 0;         // |dL - external|
+    // Each moving body's own change against the impulses it received (m dv = P, I dw = r x P),
+    // relative to that body's scale: catches a wrong j even when the totals balance (a heavy
+    // body's momentum would hide a light one's error).
+    double impulseError = 0;
+    // At every point that took impulse without friction: |vn' + e vn| / |vn| (Newton's law).
+    double restitutionError = 0;
     bool conserved = false;                  // all within round-off, and no energy gained
 };
 

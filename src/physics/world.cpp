@@ -8,6 +8,7 @@
 #include "collision_response.hpp"
 #include "motion.hpp"
 #include "pivot_contact.hpp"
+#include "resting_contact.hpp"
 #include "restitution_impulse.hpp"
 #include "time_of_impact.hpp"
 
@@ -121,14 +122,13 @@ public:
     }
 
 private:
-    Vec2 accelerationOf(int i) const {
+    Acceleration accelerationOf(int i) const {
         const Body& b = bodies_[i];
-        if (b.isStatic || !result_.models.gravity) return Vec2::Zero();
+        if (b.isStatic || !result_.models.gravity) return {};
         const Vec2 g = settings_.gravity;
-        if (rest_[i].support < 0) return g;
-        if (rest_[i].pivot) return pivotAcceleration(b, *rest_[i].pivot, g);
-        const Vec2& n = rest_[i].normal;
-        return g - g.dot(n) * n;  // the face carries the normal part of gravity
+        if (rest_[i].support < 0) return {g, 0.0};
+        if (rest_[i].pivot) return {pivotAcceleration(b, *rest_[i].pivot, g), 0.0};
+        return restingAcceleration(b, rest_[i].normal, g, settings_.friction, result_.velocityTolerance);
     }
 
     bool pairMatters(int i, int j) const { return !(bodies_[i].isStatic && bodies_[j].isStatic); }
@@ -141,11 +141,13 @@ private:
             if (rest_[i].pivot)
                 best = std::min(best, t + pivotEnd(bodies_[i], *rest_[i].pivot, settings_.gravity,
                                                    std::min(kPivotChunk, end - t)).dt);
-            else if (rest_[i].support >= 0) best = std::min(best, t + leaveFaceTime(i));
+            else if (rest_[i].support >= 0)
+                best = std::min({best, t + leaveFaceTime(i), t + slipStopTime(bodies_[i], rest_[i].normal, accelerationOf(i))});
             for (int j = i + 1; j < n; ++j) {
                 if (!pairMatters(i, j) || rest_[i].support == j || rest_[j].support == i) continue;
-                const Vec2 ai = accelerationOf(i), aj = accelerationOf(j);
-                const double horizon = std::min({end - t, best - t, escapeTime(bodies_[i], ai, bodies_[j], aj)});
+                const Acceleration ai = accelerationOf(i), aj = accelerationOf(j);
+                const double horizon =
+                    std::min({end - t, best - t, escapeTime(bodies_[i], ai.linear, bodies_[j], aj.linear)});
                 if (!(horizon > 0) && separation(bodies_[i], bodies_[j]) > toi_.tolerance) continue;
                 if (auto hit = timeOfImpact(bodies_[i], ai, bodies_[j], aj, std::max(horizon, 0.0), toi_))
                     if (t + *hit < best) best = t + *hit, nextPair_ = {i, j};
@@ -167,7 +169,7 @@ private:
     bool withinFace(int i, int support, const Vec2& n) const {
         const auto [half, s0] = facePosition(i, support, n);
         if (std::abs(s0) < half) return true;
-        const double v = (bodies_[i].velocity + accelerationOf(i) * 0.0).dot(perp(n));
+        const double v = bodies_[i].velocity.dot(perp(n));
         return std::abs(s0) == half && s0 * v < 0;
     }
 
@@ -177,7 +179,7 @@ private:
         const Vec2 tangent = perp(r.normal);
         const auto [half, s0] = facePosition(i, r.support, r.normal);
         const Body& b = bodies_[i];
-        const double v = b.velocity.dot(tangent), a = accelerationOf(i).dot(tangent);
+        const double v = b.velocity.dot(tangent), a = accelerationOf(i).linear.dot(tangent);
         double first = kInf;
         for (double bound : {-half, half}) {
             // a t^2/2 + v t + (s0 - bound) = 0, smallest positive root.
@@ -333,9 +335,15 @@ private:
                 // it pivots there while the face pushes (force > 0).
                 if (!isBox(bodies_[i].shape) || still != 1) continue;
                 if (m.pointCount == 2 && !(vn[1 - stillPoint] < -tol)) continue;
+                // Only a corner of the moving box can pivot on the face (not the support's corner).
+                const ContactFeature ownCorner = supportIsBody1 ? ContactFeature::CornerOfBody2 : ContactFeature::CornerOfBody1;
+                if (m.points[stillPoint].feature != ownCorner) continue;
                 const PivotContact pivot = pivotFor(i, s, m.points[stillPoint].point, *face);
                 if (pivotForce(bodies_[i], pivot, settings_.gravity) <= 0) continue;
-                bodies_[i] = placedOnPivot(bodies_[i], pivot);
+                const Body placed = placedOnPivot(bodies_[i], pivot);
+                // Placing it must only remove round-off, never change the motion.
+                if ((placed.velocity - bodies_[i].velocity).norm() > 10 * tol) continue;
+                bodies_[i] = placed;
                 rest_[i] = Rest{s, *face, pivot};
                 break;
             }
@@ -349,6 +357,7 @@ private:
         b.velocity -= b.velocity.dot(n) * n;
         if (isBox(b.shape)) b.angularVelocity = 0.0;
         b.position -= gap * n;
+        b = withoutResidualSlip(b, n, settings_.gravity, settings_.friction, result_.velocityTolerance);
         rest_[i] = Rest{support, n, std::nullopt};
     }
 

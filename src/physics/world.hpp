@@ -8,6 +8,7 @@
 
 #include "body.hpp"
 #include "models.hpp"
+#include "motion.hpp"
 #include "trace.hpp"
 
 namespace impulse {
@@ -25,7 +26,7 @@ struct WorldSettings {
 struct Keyframe {
     double time = 0;
     std::vector<Body> bodies;
-    std::vector<Vec2> accel;     // acceleration of each body until the next keyframe
+    std::vector<Acceleration> accel;  // accelerations of each body until the next keyframe
     std::vector<int> restingOn;  // index of the static body each one rests on, or -1
 };
 
