@@ -31,6 +31,7 @@ add_library(impulse_physics STATIC
   src/physics/audit.cpp
   src/physics/local_frame.cpp
   src/physics/time_of_impact.cpp
+  src/physics/corner_roll.cpp
   src/physics/pivot_contact.cpp
   src/physics/resting_contact.cpp
   src/physics/world.cpp)

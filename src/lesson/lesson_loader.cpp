@@ -373,8 +373,9 @@ SimulationResult solveLesson(const Lesson& lesson) {
         if (result.problemBodies[0] >= 0)
             msg += ", between \"" + lesson.names[result.problemBodies[0]] + "\" and \"" +
                    lesson.names[result.problemBodies[1]] + "\"";
-        msg += ". Sustained contact is modelled only against static bodies (resting, sliding, or a box "
-               "pivoting on a corner); a stack of moving bodies would need contact forces";
+        msg += ". The exact solver models sustained contact only against static bodies: resting or sliding "
+               "on a face, a box pivoting on its corner, a ball going over a corner. Not (yet): a box tipping "
+               "over the edge of a face, a ball resting on a round body, bodies resting on moving bodies";
         if (lesson.settings.duration) msg += " (a shorter 'duration' may end the lesson before this)";
         throw LessonError(lesson.path, lesson.durationAt, lesson.settings.duration ? "duration" : "", msg);
     }

@@ -83,8 +83,7 @@ double clearance(const Body& b, const PivotContact& p) {
 }  // namespace
 
 PivotEnd pivotEnd(const Body& b, const PivotContact& p, const Vec2& g, double horizon) {
-    // f > 0 while the pivot phase goes on: the smaller of the clearance (m, scaled to force by
-    // nothing: each is tested on its own) decides the kind.
+    // The phase goes on while the other corners clear the face and the face still pushes.
     auto state = [&](double dt) { return advancedOnPivot(b, p, g, dt); };
     const int probes = std::max(1, int(std::ceil(horizon / kMaxStep)));
     double lo = 0;
@@ -105,7 +104,9 @@ PivotEnd pivotEnd(const Body& b, const PivotContact& p, const Vec2& g, double ho
             const bool ended = kind == PivotEnd::Lands ? clearance(m, p) <= 0 : pivotForce(m, p, g) < 0;
             (ended ? hi : lo) = mid;
         }
-        return {kind, lo};
+        // Landing: the last instant before the corner arrives. Lift-off: the first instant
+        // without contact force, so the box is free there.
+        return {kind, kind == PivotEnd::Lands ? lo : hi};
     }
     return {PivotEnd::Continues, horizon};
 }

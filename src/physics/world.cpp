@@ -7,6 +7,7 @@
 #include "collide.hpp"
 #include "collision_response.hpp"
 #include "motion.hpp"
+#include "corner_roll.hpp"
 #include "pivot_contact.hpp"
 #include "resting_contact.hpp"
 #include "restitution_impulse.hpp"
@@ -60,6 +61,7 @@ struct Rest {
     int support = -1;
     Vec2 normal = Vec2::Zero();  // unit, out of the support's face, toward the resting body
     std::optional<PivotContact> pivot;
+    std::optional<CornerContact> corner;  // a ball going over the support's corner
 };
 
 // Longest stretch of a pivot phase between keyframes: other pairs' times of impact treat the
@@ -128,6 +130,7 @@ private:
         const Vec2 g = settings_.gravity;
         if (rest_[i].support < 0) return {g, 0.0};
         if (rest_[i].pivot) return {pivotAcceleration(b, *rest_[i].pivot, g), 0.0};
+        if (rest_[i].corner) return {cornerAcceleration(b, *rest_[i].corner, g), 0.0};
         return restingAcceleration(b, rest_[i].normal, g, settings_.friction, result_.velocityTolerance);
     }
 
@@ -141,6 +144,9 @@ private:
             if (rest_[i].pivot)
                 best = std::min(best, t + pivotEnd(bodies_[i], *rest_[i].pivot, settings_.gravity,
                                                    std::min(kPivotChunk, end - t)).dt);
+            else if (rest_[i].corner)
+                best = std::min(best, t + cornerLiftOffTime(bodies_[i], *rest_[i].corner, settings_.gravity,
+                                                            std::min(kPivotChunk, end - t)));
             else if (rest_[i].support >= 0)
                 best = std::min({best, t + leaveFaceTime(i), t + slipStopTime(bodies_[i], rest_[i].normal, accelerationOf(i))});
             for (int j = i + 1; j < n; ++j) {
@@ -199,8 +205,9 @@ private:
 
     void advanceAll(double dt) {
         for (size_t i = 0; i < bodies_.size(); ++i)
-            bodies_[i] = rest_[i].pivot ? advancedOnPivot(bodies_[i], *rest_[i].pivot, settings_.gravity, dt)
-                                        : advanced(bodies_[i], accelerationOf(int(i)), dt);
+            bodies_[i] = rest_[i].pivot    ? advancedOnPivot(bodies_[i], *rest_[i].pivot, settings_.gravity, dt)
+                         : rest_[i].corner ? advancedOverCorner(bodies_[i], *rest_[i].corner, settings_.gravity, dt)
+                                           : advanced(bodies_[i], accelerationOf(int(i)), dt);
     }
 
     // Largest approach speed over the manifold's points (> 0: approaching).
@@ -320,6 +327,7 @@ private:
                 const Body& b2 = bodies_[std::max(i, s)];
                 const Manifold m = collide(b1, b2, toi_.tolerance);
                 if (m.pointCount == 0 || m.separation > toi_.tolerance) continue;
+                if (tryCornerRoll(i, s, m)) break;
                 const auto face = supportFace(i, s, m, supportIsBody1);
                 if (!face) continue;
                 const auto vn = normalSpeeds(std::min(i, s), std::max(i, s), m);
@@ -348,6 +356,40 @@ private:
                 break;
             }
         }
+    }
+
+    // A ball on a static box's corner, moving along it (not into or away from it), pressed on by
+    // gravity: it goes over the corner (corner_roll.hpp). Friction is not modelled there.
+    bool tryCornerRoll(int i, int s, const Manifold& m) {
+        if (!isCircle(bodies_[i].shape) || !isBox(bodies_[s].shape) || settings_.friction > 0) return false;
+        const Body& ball = bodies_[i];
+        const Vec2 h = std::get<Box>(bodies_[s].shape).halfExtents();
+        const double r = std::get<Circle>(ball.shape).radius;
+        for (const Vec2& local : {Vec2(-h.x(), -h.y()), Vec2(h.x(), -h.y()), Vec2(h.x(), h.y()), Vec2(-h.x(), h.y())}) {
+            const Vec2 corner = bodies_[s].toWorld(local);
+            const Vec2 d = ball.position - corner;
+            if (std::abs(d.norm() - r) > toi_.tolerance) continue;  // this corner is not the contact
+            const CornerContact c{corner, r};
+            const Vec2 er = d / d.norm();
+            if (std::abs(ball.velocity.dot(er)) > result_.velocityTolerance) return false;
+            if (cornerForce(ball, c, settings_.gravity) <= 0) return false;
+            // Over the corner only once the centre is beyond the face (else it rests on the face).
+            if (m.points[0].feature != ContactFeature::CircleOnCorner && withinFaceOf(i, s)) return false;
+            Body placed = ball;
+            placed.position = corner + r * er;
+            placed.velocity -= placed.velocity.dot(er) * er;
+            rest_[i] = Rest{s, er, std::nullopt, c};
+            bodies_[i] = placed;
+            return true;
+        }
+        return false;
+    }
+
+    // Is the ball's centre strictly over one of the support's faces (then it rests on that face)?
+    bool withinFaceOf(int i, int s) const {
+        const Vec2 local = rotate(bodies_[i].position - bodies_[s].position, -bodies_[s].angle);
+        const Vec2 h = std::get<Box>(bodies_[s].shape).halfExtents();
+        return std::abs(local.x()) < h.x() || std::abs(local.y()) < h.y();
     }
 
     // Put a body exactly into resting contact: no normal velocity, no spin for a flat box,
