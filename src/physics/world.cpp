@@ -85,6 +85,9 @@ public:
     // The algorithm, phase by phase.
     SimulationResult run() {
         double t = 0;
+        // The state as given, before anything at t = 0 is resolved: what came before the first
+        // instant (stateAt(t < 0): the approach of bodies that start touching).
+        pushKeyframe(t);
         resolveContactsAt(t);
         updateRests();
         pushKeyframe(t);

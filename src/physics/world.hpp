@@ -44,7 +44,10 @@ struct SimulationResult {
     double tolerance = 1e-9;     // m, touching tolerance (1e-9 of the scene size)
     double velocityTolerance = 0;  // m/s, slower normal approach counts as not approaching
     std::vector<CollisionRecord> collisions;  // in time order
-    std::vector<Keyframe> keyframes;          // first is t = 0, last is the end
+    // The first is the state as given at t = 0, before any collision at t = 0 is resolved (so
+    // stateAt(t < 0) extrapolates the approach); the second, also at t = 0, is after them; the
+    // last is the end.
+    std::vector<Keyframe> keyframes;
     StopReason stop = StopReason::NoMoreCollisions;
     double endTime = 0;
     std::string problem;         // for Stalled / TooManyEvents: what happened, where
@@ -78,7 +81,8 @@ std::vector<Overlap> findOverlaps(const std::vector<Body>& bodies, double tolera
 // bouncing to rest therefore end after finitely many events.
 SimulationResult simulate(const std::vector<Body>& bodies, const WorldSettings& settings);
 
-// Every body at time t (0 <= t <= endTime), from the keyframes.
+// Every body at time t, from the keyframes: for t < 0, the given state extrapolated backwards
+// (the bodies' approach, under the same accelerations, ignoring any earlier collision).
 std::vector<Body> stateAt(const SimulationResult& result, double t);
 
 }  // namespace impulse

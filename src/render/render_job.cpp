@@ -71,17 +71,31 @@ std::vector<Frame> stillFrames(const std::string& still, const SimulationResult&
     return out;
 }
 
-// Makes the output folder and checks that a file can be written in it.
-void prepareOutput(const std::string& dir) {
+// Makes the output folder (true if this run created it), checks that a file can be written in
+// it, and removes the frames of an earlier render there (frame_NNNNN.png only), so the folder
+// holds exactly this render's frames.
+bool prepareOutput(const std::string& dir, bool stills) {
     std::error_code ec;
+    const bool existed = fs::exists(dir, ec);
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir)) throw RenderError("cannot create the output folder " + dir + ": " + ec.message());
     const fs::path probe = fs::path(dir) / ".impulse-write-test";
     {
         std::ofstream f(probe);
-        if (!f) throw RenderError("cannot write into the output folder " + dir + " (permission denied?)");
+        if (!f) {
+            if (!existed) fs::remove(dir, ec);
+            throw RenderError("cannot write into the output folder " + dir + " (permission denied?)");
+        }
     }
     fs::remove(probe, ec);
+    if (!stills)
+        for (const auto& entry : fs::directory_iterator(dir, ec)) {
+            const std::string name = entry.path().filename().string();
+            const bool frame = name.size() == 15 && name.rfind("frame_", 0) == 0 && name.substr(11) == ".png" &&
+                               name.find_first_not_of("0123456789", 6) == 11;
+            if (frame && entry.is_regular_file()) fs::remove(entry.path(), ec);
+        }
+    return !existed;
 }
 
 }  // namespace
@@ -101,7 +115,6 @@ RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, co
     const FontAtlas font(theme.fontPath);
     std::optional<VideoPipe> video;
     if (!job.video.empty() && job.still) throw RenderError("--video and --still cannot be combined");
-    prepareOutput(job.outDir);
 
     // The motion: the lesson's own run decides the default time range; the run is then extended
     // to the end of that range, so bodies keep colliding after the lesson's first collision.
@@ -133,6 +146,9 @@ RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, co
     if (!s.from) s.from = times.front();
     if (!s.to) s.to = times.back();
 
+    // Every option is checked by now: only then is the output folder made (or emptied of old frames).
+    if (!job.video.empty()) VideoPipe::checkPath(job.video);
+    const bool createdFolder = prepareOutput(job.outDir, job.still.has_value());
     const Camera camera = frameMotion(result, times, s.width, s.height, s.camera);
     OffscreenContext gl(s.width, s.height);
     Canvas canvas(s.width, s.height, font);
@@ -161,7 +177,9 @@ RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, co
     } catch (...) {
         if (!job.keepPartial) {
             std::error_code ec;
-            for (const auto& f : summary.files) fs::remove(f, ec);
+            for (const auto& f : summary.files)
+                if (fs::is_regular_file(f, ec)) fs::remove(f, ec);  // only what this run wrote
+            if (createdFolder && fs::is_empty(job.outDir, ec)) fs::remove(job.outDir, ec);
         }
         throw;
     }

@@ -18,13 +18,18 @@ std::string quoted(const std::string& s) {
 }
 }  // namespace
 
-VideoPipe::VideoPipe(const std::string& path, int width, int height, double fps) : path_(path) {
+void VideoPipe::checkPath(const std::string& path) {
     const std::string ext = std::filesystem::path(path).extension().string();
     if (ext != ".mp4" && ext != ".gif")
         throw RenderError("--video " + path + ": the file name must end in .mp4 or .gif");
     if (!ffmpegAvailable())
         throw RenderError("--video needs ffmpeg, which is not installed (apt-get install ffmpeg); "
                           "the PNG frames can be rendered without it");
+}
+
+VideoPipe::VideoPipe(const std::string& path, int width, int height, double fps) : path_(path) {
+    checkPath(path);
+    const std::string ext = std::filesystem::path(path).extension().string();
     std::ostringstream cmd;
     cmd << "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " << width << "x" << height << " -r " << fps
         << " -i - ";

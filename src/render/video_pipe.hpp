@@ -19,6 +19,8 @@ public:
     void finish();
 
     static bool ffmpegAvailable();
+    // Throws RenderError unless the path ends in .mp4 or .gif and ffmpeg is installed.
+    static void checkPath(const std::string& path);
 
 private:
     std::FILE* pipe_ = nullptr;
