@@ -11,6 +11,10 @@ packages=(
   libcli11-dev                # the command line
   nlohmann-json3-dev          # --json output
   doctest-dev                 # the tests
+  libosmesa6-dev              # offscreen OpenGL (Mesa's llvmpipe) for impulse render
+  libpng-dev                  # fast PNG frames
+  libstb-dev                  # stb_truetype (text), stb_image (tests), stb_image_write (benchmark)
+  fonts-dejavu-core           # DejaVu Sans for labels
 )
 
 missing=()
