@@ -105,12 +105,16 @@ int main(int argc, char** argv) {
         e2e.to = tl.from + (frames - 1) / e2e.fps;
         RenderJob job;
         job.outDir = out + "/frames";
-        const long before = residentKiB();
+        // Flat memory: resident size after the first 100 frames against after the last.
+        long early = 0, late = 0;
+        job.progress = [&](int done, int total) {
+            if (done == std::min(100, total)) early = residentKiB();
+            if (done == total) late = residentKiB();
+        };
         const RenderSummary r = renderLesson(lesson, e2e, job, argv[0]);
-        const long after = residentKiB();
         std::printf("  end to end: %zu frames in %.2f s = %.1f frames/s (the floor measured in FACTS.md: %s)\n",
                     r.files.size(), r.seconds, r.files.size() / r.seconds, w == 1280 ? "95 fps" : "60 fps");
-        std::printf("  resident memory before/after the run: %ld / %ld KiB\n", before, after);
+        std::printf("  resident memory after frame 100 / after the last frame: %ld / %ld KiB\n", early, late);
         std::filesystem::remove_all(job.outDir);
     }
     std::filesystem::remove_all(out);
