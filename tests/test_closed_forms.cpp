@@ -15,19 +15,10 @@
 #include "physics/collide.hpp"
 #include "physics/collision_response.hpp"
 #include "physics/world.hpp"
+#include "test_support.hpp"
 
 using namespace impulse;
 
-// |actual - expected| <= tol, with both values printed at full precision on failure.
-#define CHECK_NEAR(actual, expected, tol)                                                           \
-    do {                                                                                            \
-        const double a_ = (actual), e_ = (expected), t_ = (tol);                                    \
-        std::ostringstream os_;                                                                     \
-        os_ << std::setprecision(17) << #actual << " = " << a_ << ", expected " << e_ << ", |diff| = " \
-            << std::abs(a_ - e_) << " > tol " << t_;                                                \
-        INFO(os_.str());                                                                            \
-        CHECK(std::abs(a_ - e_) <= t_);                                                             \
-    } while (0)
 
 namespace {
 

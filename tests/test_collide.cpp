@@ -7,18 +7,10 @@
 #include <vector>
 
 #include "physics/collide.hpp"
+#include "test_support.hpp"
 
 using namespace impulse;
 
-#define CHECK_NEAR(actual, expected, tol)                                                           \
-    do {                                                                                            \
-        const double a_ = (actual), e_ = (expected), t_ = (tol);                                    \
-        std::ostringstream os_;                                                                     \
-        os_ << std::setprecision(17) << #actual << " = " << a_ << ", expected " << e_ << ", |diff| = " \
-            << std::abs(a_ - e_) << " > tol " << t_;                                                \
-        INFO(os_.str());                                                                            \
-        CHECK(std::abs(a_ - e_) <= t_);                                                             \
-    } while (0)
 
 #define CHECK_VEC(actual, expected, tol)                  \
     do {                                                  \

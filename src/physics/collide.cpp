@@ -15,9 +15,7 @@ struct BoxGeometry {
 };
 
 BoxGeometry boxGeometry(const Body& body) {
-    const Vec2 h = std::get<Box>(body.shape).halfExtents();
-    const std::array<Vec2, 4> local = {Vec2(-h.x(), -h.y()), Vec2(h.x(), -h.y()), Vec2(h.x(), h.y()),
-                                       Vec2(-h.x(), h.y())};
+    const std::array<Vec2, 4> local = std::get<Box>(body.shape).corners();
     const std::array<Vec2, 4> localNormal = {Vec2(0, -1), Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0)};
     BoxGeometry g;
     for (int k = 0; k < 4; ++k) {

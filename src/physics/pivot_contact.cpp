@@ -71,9 +71,10 @@ namespace {
 
 // The lowest other corner's height above the face (> 0: not yet landed).
 double clearance(const Body& b, const PivotContact& p) {
-    const Vec2 h = std::get<Box>(b.shape).halfExtents();
+    const Box& box = std::get<Box>(b.shape);
+    const Vec2 h = box.halfExtents();
     double lowest = INFINITY;
-    for (const Vec2& c : {Vec2(-h.x(), -h.y()), Vec2(h.x(), -h.y()), Vec2(h.x(), h.y()), Vec2(-h.x(), h.y())}) {
+    for (const Vec2& c : box.corners()) {
         if ((c - p.localCorner).norm() < 1e-12 * h.norm()) continue;  // the pivot itself
         lowest = std::min(lowest, b.toWorld(c).dot(p.normal) - p.faceOffset);
     }

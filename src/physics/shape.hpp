@@ -1,6 +1,8 @@
 // Shapes: a circle or a box, as a variant (no class hierarchy).
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <variant>
 
 #include "vec.hpp"
@@ -15,6 +17,16 @@ struct Box {
     double width = 1.0;   // m, along the body's local x axis
     double height = 1.0;  // m, along the body's local y axis
     Vec2 halfExtents() const { return Vec2(0.5 * width, 0.5 * height); }
+    // The corners in the box's frame, counter-clockwise from (-w/2, -h/2) (see collide.hpp).
+    std::array<Vec2, 4> corners() const {
+        const Vec2 h = halfExtents();
+        return {Vec2(-h.x(), -h.y()), Vec2(h.x(), -h.y()), Vec2(h.x(), h.y()), Vec2(-h.x(), h.y())};
+    }
+    // How far the box reaches from its centre along the unit direction d (in its own frame).
+    double reachAlong(const Vec2& d) const {
+        const Vec2 h = halfExtents();
+        return std::abs(d.x()) * h.x() + std::abs(d.y()) * h.y();
+    }
 };
 
 using Shape = std::variant<Circle, Box>;

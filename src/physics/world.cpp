@@ -169,9 +169,7 @@ private:
     std::pair<double, double> facePosition(int i, int support, const Vec2& n) const {
         const Body& s = bodies_[support];
         const Vec2 tangent = perp(n);
-        const Vec2 h = std::get<Box>(s.shape).halfExtents();
-        const Vec2 tl = rotate(tangent, -s.angle);
-        return {std::abs(tl.x()) * h.x() + std::abs(tl.y()) * h.y(), (bodies_[i].position - s.position).dot(tangent)};
+        return {std::get<Box>(s.shape).reachAlong(rotate(tangent, -s.angle)), (bodies_[i].position - s.position).dot(tangent)};
     }
 
     // A body can rest on a face only while its centre is over it (or at its end, moving back).
@@ -215,14 +213,8 @@ private:
 
     // Largest approach speed over the manifold's points (> 0: approaching).
     double approachSpeed(int i, int j, const Manifold& m) const {
-        double best = -kInf;
-        for (int k = 0; k < m.pointCount; ++k) {
-            PointTrace pt;
-            pt.point = m.points[k].point;
-            measurePoint(pt, bodies_[i], bodies_[j], m.normal, true);
-            best = std::max(best, pt.vn);
-        }
-        return best;
+        const auto vn = normalSpeeds(i, j, m);
+        return m.pointCount == 2 ? std::max(vn[0], vn[1]) : vn[0];
     }
 
     // Is this contact of `mover` on a flat face of static `support`, with gravity pressing it on?
@@ -242,19 +234,16 @@ private:
     // The pivot of box `mover` on its corner nearest `point`, on the face of `support` with normal n.
     PivotContact pivotFor(int mover, int support, const Vec2& point, const Vec2& n) const {
         const Body& b = bodies_[mover];
-        const Vec2 h = std::get<Box>(b.shape).halfExtents();
         PivotContact p;
         p.normal = n;
         double best = INFINITY;
-        for (const Vec2& c : {Vec2(-h.x(), -h.y()), Vec2(h.x(), -h.y()), Vec2(h.x(), h.y()), Vec2(-h.x(), h.y())}) {
+        for (const Vec2& c : std::get<Box>(b.shape).corners()) {
             const double d = (b.toWorld(c) - point).norm();
             if (d < best) best = d, p.localCorner = c;
         }
         // The support's face line, from its own geometry: N . x = N . centre + half-extent along N.
         const Body& s = bodies_[support];
-        const Vec2 hs = std::get<Box>(s.shape).halfExtents();
-        const Vec2 nl = rotate(n, -s.angle);
-        p.faceOffset = s.position.dot(n) + std::abs(nl.x()) * hs.x() + std::abs(nl.y()) * hs.y();
+        p.faceOffset = s.position.dot(n) + std::get<Box>(s.shape).reachAlong(rotate(n, -s.angle));
         return p;
     }
 
@@ -355,7 +344,7 @@ private:
                 // Placing it must only remove round-off, never change the motion.
                 if ((placed.velocity - bodies_[i].velocity).norm() > 10 * tol) continue;
                 bodies_[i] = placed;
-                rest_[i] = Rest{s, *face, pivot};
+                rest_[i] = Rest{s, *face, pivot, std::nullopt};
                 break;
             }
         }
@@ -366,9 +355,8 @@ private:
     bool tryCornerRoll(int i, int s, const Manifold& m) {
         if (!isCircle(bodies_[i].shape) || !isBox(bodies_[s].shape) || settings_.friction > 0) return false;
         const Body& ball = bodies_[i];
-        const Vec2 h = std::get<Box>(bodies_[s].shape).halfExtents();
         const double r = std::get<Circle>(ball.shape).radius;
-        for (const Vec2& local : {Vec2(-h.x(), -h.y()), Vec2(h.x(), -h.y()), Vec2(h.x(), h.y()), Vec2(-h.x(), h.y())}) {
+        for (const Vec2& local : std::get<Box>(bodies_[s].shape).corners()) {
             const Vec2 corner = bodies_[s].toWorld(local);
             const Vec2 d = ball.position - corner;
             if (std::abs(d.norm() - r) > toi_.tolerance) continue;  // this corner is not the contact
@@ -403,7 +391,7 @@ private:
         if (isBox(b.shape)) b.angularVelocity = 0.0;
         b.position -= gap * n;
         b = withoutResidualSlip(b, n, settings_.gravity, settings_.friction, result_.velocityTolerance);
-        rest_[i] = Rest{support, n, std::nullopt};
+        rest_[i] = Rest{support, n, std::nullopt, std::nullopt};
     }
 
     void pushKeyframe(double t) {
