@@ -240,7 +240,10 @@ void FramePainter::labels(Canvas& c, const std::vector<Body>& state) const {
         const double top = centre.y() - camera_.toPixels(boundingRadius(b.shape)) - px(8);
         std::string line1 = lesson_.names[i];
         std::string line2;
-        if (!b.isStatic) line2 = "m = " + sig3(b.mass) + " kg   |v| = " + sig3(b.velocity.norm()) + " m/s";
+        if (!b.isStatic) {
+            line2 = "m = " + sig3(b.mass) + " kg   |v| = " + sig3(b.velocity.norm()) + " m/s";
+            if (result_.models.rotation) line2 += "   ω = " + sig3(b.angularVelocity) + " rad/s";
+        }
         const Vec2 s1 = c.measure(line1, size), s2 = c.measure(line2, 0.85 * size);
         const double height = s1.y() + (line2.empty() ? 0 : s2.y());
         double y = top - height - (settings_.overlays.spin ? px(14) : 0);
