@@ -932,3 +932,26 @@ TEST_CASE("a failure in the middle of a render removes its frames, unless --keep
         }
     }
 }
+
+TEST_CASE("--video writes an H.264 file with one video frame per PNG frame (when ffmpeg is installed)") {
+    if (std::system("command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1") != 0) {
+        MESSAGE("ffmpeg is not installed here: the video case is not run");
+        return;
+    }
+    const std::string dir = temp().fresh("video");
+    const std::string video = dir + ".mp4";
+    // 0 to 0.5 s at 10 fps: floor(0.5 * 10) + 1 = 6 frames.
+    const Run r = runImpulse({"render", std::string(IMPULSE_LESSONS_DIR) + "/head-on-elastic.toml", "--out", dir,
+                              "--size", "160x90", "--fps", "10", "--from", "0", "--to", "0.5", "--video", video});
+    CAPTURE(r.err);
+    REQUIRE(r.code == 0);
+    const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                              "stream=codec_name,width,height,nb_read_frames -of csv=p=0 '" + video + "'";
+    FILE* p = popen(probe.c_str(), "r");
+    REQUIRE(p);
+    char line[256] = {0};
+    const bool got = std::fgets(line, sizeof line, p) != nullptr;
+    pclose(p);
+    REQUIRE(got);
+    CHECK(std::string(line).rfind("h264,160,90,6", 0) == 0);
+}
