@@ -149,3 +149,21 @@ TEST_CASE("the conservation audit catches a wrong answer, not only unbalanced to
         CHECK_FALSE(auditCollision(b1Before, b2Before, h1, h2, half).conserved);
     }
 }
+
+TEST_CASE("a tie between simultaneous contacts sharing a body is flagged as order-dependent") {
+    // A cue ball at 10 m/s touching two balls at +-30 degrees: both contacts approach at
+    // 10 cos 30 at once. Resolved one pair at a time, the answer depends on which goes first.
+    const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    std::vector<Body> bodies = {makeDynamicBody(Circle{1}, 1, Vec2(0, 0), 0, Vec2(10, 0), 0),
+                                makeDynamicBody(Circle{1}, 1, Vec2(2 * c, 2 * s), 0, Vec2::Zero(), 0),
+                                makeDynamicBody(Circle{1}, 1, Vec2(2 * c, -2 * s), 0, Vec2::Zero(), 0)};
+    WorldSettings ws;
+    const SimulationResult r = simulate(bodies, ws);
+    REQUIRE(!r.collisions.empty());
+    CHECK(r.collisions[0].orderDependent);
+    // One ball alone is no tie.
+    bodies.pop_back();
+    const SimulationResult one = simulate(bodies, ws);
+    REQUIRE(one.collisions.size() == 1);
+    CHECK_FALSE(one.collisions[0].orderDependent);
+}

@@ -87,6 +87,7 @@ nlohmann::ordered_json jsonReport(const Lesson& lesson, const SimulationResult& 
         j["impulse"] = c.impulse;
         j["restitution"] = c.restitution;
         j["resting_contact"] = c.restingContact;
+        j["order_dependent"] = c.orderDependent;
         j["before"] = states(lesson, c, c.before);
         j["after"] = states(lesson, c, c.after);
         json pts = json::array();

@@ -123,6 +123,11 @@ private:
                                           (rot ? ", turned " + degrees(at[i].angle) : ""));
             }
             s.lines.push_back("Body 1 = " + n1 + ", body 2 = " + n2 + "; the normal points from body 1 to body 2.");
+            if (c.orderDependent)
+                s.lines.push_back("Note: another contact with one of these bodies approaches exactly as fast at this "
+                                  "instant. impulse resolves simultaneous contacts one pair at a time (fastest first, "
+                                  "then in the lesson's order), so listing the bodies in another order can change "
+                                  "this result.");
             s.lines.push_back("Velocities before:  v1- = " + vec(c.before[0].velocity, "m/s") +
                               (rot ? ", w1- = " + num(c.before[0].angularVelocity, "rad/s") : "") +
                               ";  v2- = " + vec(c.before[1].velocity, "m/s") +

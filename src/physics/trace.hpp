@@ -88,6 +88,9 @@ struct CollisionRecord {
     Vec2 tangent = Vec2(0, 1);       // p = n rotated +90 degrees
     double restitution = 0;          // e used
     bool restingContact = false;     // rebound below the touching tolerance: e taken as 0
+    // Another contact sharing a body approached exactly as fast at this instant: the sequence of
+    // impacts (and so the result) follows the bodies' order in the lesson.
+    bool orderDependent = false;
     int pointCount = 1;
     std::array<PointTrace, 2> points{};
     std::optional<JointSolve> joint;               // two-point manifolds

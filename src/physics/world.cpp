@@ -268,15 +268,24 @@ private:
             int bi = -1, bj = -1;
             double bestSpeed = result_.velocityTolerance;
             Manifold best;
+            std::vector<std::array<double, 3>> approaching;  // (i, j, speed)
             for (int i = 0; i < n; ++i)
                 for (int j = i + 1; j < n; ++j) {
                     if (!pairMatters(i, j)) continue;
                     const Manifold m = collide(bodies_[i], bodies_[j], toi_.tolerance);
                     if (m.pointCount == 0 || m.separation > toi_.tolerance) continue;
                     const double speed = approachSpeed(i, j, m);
+                    if (speed > result_.velocityTolerance) approaching.push_back({double(i), double(j), speed});
                     if (speed > bestSpeed) bestSpeed = speed, bi = i, bj = j, best = m;
                 }
             if (bi < 0) return;
+            // A tie with a contact that shares a body: which goes first is the lesson's order.
+            bool tie = false;
+            for (const auto& [i, j, speed] : approaching) {
+                const bool same = int(i) == bi && int(j) == bj;
+                const bool shares = int(i) == bi || int(i) == bj || int(j) == bi || int(j) == bj;
+                if (!same && shares && speed >= bestSpeed * (1 - 1e-9)) tie = true;
+            }
             ResponseSettings rs;
             rs.restitution = settings_.restitution;
             rs.friction = settings_.friction;
@@ -300,6 +309,7 @@ private:
             rec.time = t;
             rec.body1 = bi;
             rec.body2 = bj;
+            rec.orderDependent = tie;
             result_.collisions.push_back(rec);
         }
     }
