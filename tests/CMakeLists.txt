@@ -8,7 +8,8 @@ add_executable(physics_tests
   test_time_of_impact.cpp
   test_events.cpp
   test_friction.cpp
-  test_sustained_contact.cpp)
+  test_sustained_contact.cpp
+  test_random_scenes.cpp)
 target_link_libraries(physics_tests PRIVATE impulse_physics doctest::doctest)
 doctest_discover_tests(physics_tests)
 

@@ -69,10 +69,11 @@ ConservationAudit auditCollision(const Body& b1Before, const Body& b2Before, con
     };
     a.impulseError = std::max(bodyError(b1Before, b1After, P, torque1), bodyError(b2Before, b2After, -P, torque2));
     if (!rec.friction) {
-        // Relative to the collision's fastest approach, so a point that was merely resting
-        // (vn ~ 1e-16) is not judged on round-off.
+        // Relative to the speeds that entered vn = (vp1 - vp2) . n, so a grazing or resting point
+        // (vn tiny against the bodies' speeds, all of it cancellation) is not judged on round-off.
         double vScale = 1e-300;
-        for (int k = 0; k < rec.pointCount; ++k) vScale = std::max(vScale, std::abs(rec.points[k].vn));
+        for (int k = 0; k < rec.pointCount; ++k)
+            vScale = std::max({vScale, std::abs(rec.points[k].vn), rec.points[k].vp1.norm(), rec.points[k].vp2.norm()});
         for (int k = 0; k < rec.pointCount; ++k) {
             const PointTrace& pt = rec.points[k];
             if (pt.j == 0 || pt.vn <= 0) continue;
