@@ -101,11 +101,25 @@ target_link_libraries(impulse_render PUBLIC impulse_lesson PRIVATE PkgConfig::OS
 target_compile_definitions(impulse_render PRIVATE
   IMPULSE_SOURCE_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
+# reference: Box2D 2.4 runs the same lessons, for the tests and `impulse compare`. Optional:
+# without libbox2d-dev impulse builds without `compare` and the reference tests are skipped.
+find_package(box2d 2.4 QUIET)
+if(box2d_FOUND)
+  add_library(impulse_reference STATIC tests/reference/box2d_reference.cpp)
+  target_include_directories(impulse_reference PUBLIC tests)
+  target_link_libraries(impulse_reference PUBLIC impulse_lesson PRIVATE box2d::box2d)
+endif()
+
 add_executable(impulse
   src/cli/main.cpp
   src/cli/render_command.cpp
+  src/cli/compare_command.cpp
   src/cli/step_through.cpp)
 target_link_libraries(impulse PRIVATE impulse_explain impulse_render CLI11::CLI11)
+if(box2d_FOUND)
+  target_link_libraries(impulse PRIVATE impulse_reference)
+  target_compile_definitions(impulse PRIVATE IMPULSE_HAVE_BOX2D)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

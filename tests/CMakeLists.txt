@@ -41,3 +41,11 @@ target_compile_definitions(render_tests PRIVATE
   IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
 add_dependencies(render_tests impulse)
 doctest_discover_tests(render_tests)
+
+# Box2D as the reference implementation (CTest label `reference`).
+if(TARGET impulse_reference)
+  add_executable(reference_tests main.cpp reference/test_reference.cpp)
+  target_link_libraries(reference_tests PRIVATE impulse_reference doctest::doctest)
+  target_compile_definitions(reference_tests PRIVATE IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
+  doctest_discover_tests(reference_tests PROPERTIES LABELS reference)
+endif()

@@ -1,0 +1,97 @@
+#include "box2d_reference.hpp"
+
+#include <box2d/box2d.h>
+
+#include <cmath>
+
+namespace impulse::reference {
+
+namespace {
+
+// Counts the steps in which a contact's solver applied a normal impulse.
+class ImpulseListener : public b2ContactListener {
+public:
+    void PostSolve(b2Contact*, const b2ContactImpulse* impulse) override {
+        for (int k = 0; k < impulse->count; ++k)
+            if (impulse->normalImpulses[k] > 0) sawImpulse = true;
+    }
+    bool sawImpulse = false;
+};
+
+}  // namespace
+
+struct Box2DScene::World {
+    explicit World(const b2Vec2& g) : world(g) {}
+    b2World world;
+    std::vector<b2Body*> bodies;
+    ImpulseListener listener;
+    int contactSteps = 0;
+};
+
+Box2DScene::Box2DScene(const Lesson& lesson, const Box2DSettings& s) : settings_(s) {
+    const Vec2 g = lesson.settings.gravity;
+    world_ = std::make_unique<World>(b2Vec2(float(g.x()), float(g.y())));
+    world_->world.SetContactListener(&world_->listener);
+    for (const Body& b : lesson.bodies) {
+        b2BodyDef def;
+        def.type = b.isStatic ? b2_staticBody : b2_dynamicBody;
+        def.position.Set(float(b.position.x()), float(b.position.y()));
+        def.angle = float(b.angle);
+        def.linearVelocity.Set(float(b.velocity.x()), float(b.velocity.y()));
+        def.angularVelocity = float(b.angularVelocity);
+        def.bullet = s.bullet;
+        def.allowSleep = false;  // a resting body must keep being simulated
+        b2Body* body = world_->world.CreateBody(&def);
+        b2FixtureDef fd;
+        b2CircleShape circle;
+        b2PolygonShape box;
+        double area;
+        if (const auto* c = std::get_if<Circle>(&b.shape)) {
+            circle.m_radius = float(c->radius);
+            fd.shape = &circle;
+            area = M_PI * c->radius * c->radius;
+        } else {
+            const auto& x = std::get<Box>(b.shape);
+            box.SetAsBox(float(0.5 * x.width), float(0.5 * x.height));
+            fd.shape = &box;
+            area = x.width * x.height;
+        }
+        // Box2D takes a density; the same mass (and so the same m r^2/2 and m (w^2+h^2)/12).
+        fd.density = b.isStatic ? 0.0f : float(b.mass / area);
+        fd.friction = float(lesson.settings.friction);
+        fd.restitution = float(lesson.settings.restitution);
+        fd.restitutionThreshold = float(s.restitutionThreshold);
+        body->CreateFixture(&fd);
+        world_->bodies.push_back(body);
+    }
+}
+
+Box2DScene::~Box2DScene() = default;
+
+void Box2DScene::step() {
+    world_->listener.sawImpulse = false;
+    world_->world.Step(float(1.0 / settings_.hz), settings_.velocityIterations, settings_.positionIterations);
+    if (world_->listener.sawImpulse) ++world_->contactSteps;
+    ++steps_;
+}
+
+int Box2DScene::contactSteps() const { return world_->contactSteps; }
+
+bool Box2DScene::runToFirstCollision(int maxSteps) {
+    for (int k = 0; k < maxSteps; ++k) {
+        step();
+        if (world_->listener.sawImpulse) return true;
+    }
+    return false;
+}
+
+std::vector<BodySnapshot> Box2DScene::bodies() const {
+    std::vector<BodySnapshot> out;
+    for (const b2Body* b : world_->bodies) {
+        const b2Vec2 p = b->GetPosition(), v = b->GetLinearVelocity();
+        out.push_back({Vec2(p.x, p.y), b->GetAngle(), Vec2(v.x, v.y), b->GetAngularVelocity()});
+    }
+    return out;
+}
+
+}  // namespace impulse::reference
