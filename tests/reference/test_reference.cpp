@@ -157,3 +157,196 @@ TEST_CASE("the seed exercises started with gaps: impulse stays exact, Box2D's er
         }
     }
 }
+
+TEST_CASE("free flight under gravity: impulse is the closed form, Box2D its semi-implicit Euler recurrence") {
+    // A projectile with a distant floor (Box2D needs nothing else; impulse needs something to hit).
+    const Lesson lesson = parseLesson(R"(title = "projectile"
+gravity = [0.0, -9.81]
+duration = 2.0
+[[body]]
+name = "ball"
+shape = "circle"
+radius = 0.1
+mass = 1.0
+position = [0.0, 0.0]
+velocity = [3.0, 12.0]
+[[body]]
+name = "floor"
+shape = "box"
+static = true
+size = [100.0, 1.0]
+position = [0.0, -100.0]
+)", "projectile");
+    WorldSettings ws = lesson.settings;
+    const SimulationResult exact = simulate(lesson.bodies, ws);
+    const double hz = 60, dt = 1 / hz;
+    Box2DSettings s;
+    s.hz = hz;
+    Box2DScene box2d(lesson, s);
+    // Box2D integrates v += g dt, then x += v dt (symplectic Euler), in float.
+    Vec2 x(0, 0), v(3, 12);
+    double worstExact = 0, worstBox2D = 0, eulerVsClosed = 0;
+    for (int n = 1; n <= 120; ++n) {
+        box2d.step();
+        v += Vec2(0, -kG) * dt;
+        x += v * dt;
+        const double t = n * dt;
+        const Vec2 closed(3 * t, 12 * t - 0.5 * kG * t * t);
+        worstExact = std::max(worstExact, (stateAt(exact, t)[0].position - closed).norm());
+        worstBox2D = std::max(worstBox2D, (box2d.bodies()[0].position - x).norm());
+        eulerVsClosed = std::max(eulerVsClosed, (x - closed).norm());
+    }
+    std::printf("  free flight, 2 s at 60 Hz: impulse vs closed form %.1e m, Box2D vs its recurrence %.1e m, "
+                "the recurrence vs the closed form %.3f m\n", worstExact, worstBox2D, eulerVsClosed);
+    CHECK(worstExact < 1e-12);
+    CHECK(worstBox2D < 1e-4);  // float: 7 digits of positions up to ~10 m
+    // Symplectic Euler is off by g t dt / 2 = 9.81 * 2 / 120 / 2 = 0.16 m after 2 s.
+    CHECK(eulerVsClosed == doctest::Approx(kG * 2.0 * dt / 2).epsilon(0.01));
+}
+
+TEST_CASE("a ball dropped with e in {0.3, 0.5, 0.8, 1}: bounce heights e^(2n) h0 in both engines") {
+    // Settings: 240 Hz, threshold 0. Box2D takes the bounce target from the closing speed after
+    // gravity has acted for the whole step (FACTS.md), so a bounce rises higher than e^2 times the
+    // last: an e = 1 ball gains about v0 dt per bounce (v0 = sqrt(2 g h0) = 4.43 m/s, dt = 1/240:
+    // 0.0185 m; measured here 0.0186 m). The allowance is 2 v0 dt per bounce so far, plus 1 mm for
+    // sampling the apex only at the steps. impulse is exact (1e-9).
+    for (double e : {0.3, 0.5, 0.8, 1.0}) {
+        CAPTURE(e);
+        char text[512];
+        std::snprintf(text, sizeof text, R"(title = "drop"
+restitution = %g
+gravity = [0.0, -9.81]
+duration = 3.0
+[[body]]
+name = "ball"
+shape = "circle"
+radius = 0.1
+mass = 1.0
+position = [0.0, 1.1]
+[[body]]
+name = "floor"
+shape = "box"
+static = true
+size = [10.0, 1.0]
+position = [0.0, -0.5]
+)", e);
+        const Lesson lesson = parseLesson(text, "drop");
+        const double h0 = 1.0, hz = 240, dt = 1 / hz;
+        const SimulationResult exact = solveLesson(lesson);
+        Box2DSettings s;
+        s.hz = hz;
+        Box2DScene box2d(lesson, s);
+        // Box2D's apexes: the highest sampled bottom-of-ball height after each bounce.
+        std::vector<double> apex;
+        double prevVy = 0, highest = 0;
+        bool rising = false;
+        for (int n = 0; n < int(3.0 * hz) && apex.size() < 3; ++n) {
+            box2d.step();
+            const auto b = box2d.bodies()[0];
+            const double height = b.position.y() - 0.1;
+            if (prevVy < 0 && b.velocity.y() > 0) rising = true, highest = height;
+            if (rising) highest = std::max(highest, height);
+            if (rising && b.velocity.y() < 0 && prevVy >= 0) apex.push_back(highest), rising = false;
+            prevVy = b.velocity.y();
+        }
+        REQUIRE(apex.size() == 3);
+        for (int k = 0; k < 3; ++k) {
+            const double expected = std::pow(e, 2 * (k + 1)) * h0;
+            const double v = exact.collisions[k].after[0].velocity.y();
+            const double exactApex = v * v / (2 * kG);
+            const double impact = std::sqrt(2 * kG * h0);
+            std::printf("  e = %.1f bounce %d: e^2n h0 = %.5f m, impulse %.5f, Box2D %.5f m\n", e, k + 1, expected,
+                        exactApex, apex[k]);
+            CHECK(exactApex == doctest::Approx(expected).epsilon(1e-9));
+            CHECK(std::abs(apex[k] - expected) <= 2 * (k + 1) * impact * dt + 1e-3);
+        }
+    }
+}
+
+TEST_CASE("a box dropped flat and a box dropped on its corner: both engines rest it flat at the same height") {
+    // Settings: 120 Hz, threshold 0, e = 0.3, frictionless. Each polygon carries a 0.01 m skin
+    // (b2_polygonRadius), so Box2D rests the box on the floor with the two skins between them,
+    // 0.02 m higher, less what its position correction leaves of the 0.005 m slop: allowed
+    // 0.02 + 0.005 m (measured 0.0197). Both must end on the long side (angle 0 mod pi). Box2D
+    // without sleeping keeps a residual speed below one step of gravity, g dt = 0.082 m/s.
+    for (double angle : {0.0, 20.0}) {
+        CAPTURE(angle);
+        char text[512];
+        std::snprintf(text, sizeof text, R"(title = "box drop"
+restitution = 0.3
+gravity = [0.0, -9.81]
+duration = 4.0
+[[body]]
+name = "box"
+shape = "box"
+size = [1.0, 0.5]
+mass = 1.0
+position = [0.0, 1.5]
+angle = %g
+[[body]]
+name = "floor"
+shape = "box"
+static = true
+size = [20.0, 1.0]
+position = [0.0, -0.5]
+)", angle);
+        const Lesson lesson = parseLesson(text, "drop");
+        const SimulationResult exact = solveLesson(lesson);
+        const Body& mine = exact.keyframes.back().bodies[0];
+        Box2DSettings s;
+        s.hz = 120;
+        Box2DScene box2d(lesson, s);
+        while (box2d.time() < 4.0) box2d.step();
+        const auto theirs = box2d.bodies()[0];
+        std::printf("  box dropped at %2.0f deg: resting height impulse %.5f m, Box2D %.5f m; angle %.4f / %.4f rad\n",
+                    angle, mine.position.y(), theirs.position.y(), std::remainder(mine.angle, M_PI),
+                    std::remainder(theirs.angle, M_PI));
+        CHECK(mine.position.y() == doctest::Approx(0.25).epsilon(1e-9));
+        CHECK(std::abs(theirs.position.y() - mine.position.y()) <= 0.025);
+        CHECK(std::abs(std::remainder(mine.angle, M_PI)) < 1e-9);
+        CHECK(std::abs(std::remainder(theirs.angle, M_PI)) < 0.01);  // Box2D's angular slop is 2 deg; it settles closer
+        CHECK(theirs.velocity.norm() < kG / 120);
+    }
+}
+
+TEST_CASE("Newton's cradle with small gaps: the last ball leaves with the first one's speed in both engines") {
+    // Settings: 240 Hz, threshold 0, bullets off. The gaps (1 mm) close within a step, so Box2D
+    // meets the balls overlapping; its sequential impulses still pass the momentum down the row.
+    const Lesson lesson = loadLesson(kDir + "/newtons-cradle.toml");
+    const SimulationResult exact = solveLesson(lesson);
+    Box2DSettings s;
+    s.hz = 240;
+    Box2DScene box2d(lesson, s);
+    while (box2d.time() < *lesson.settings.duration) box2d.step();
+    const auto theirs = box2d.bodies();
+    const auto& mine = exact.keyframes.back().bodies;
+    std::printf("  cradle, end velocities (m/s): impulse");
+    for (const Body& b : mine) std::printf(" %.4f", b.velocity.x());
+    std::printf("; Box2D");
+    for (const auto& b : theirs) std::printf(" %.4f", b.velocity.x());
+    std::printf("\n");
+    CHECK(mine[3].velocity.x() == doctest::Approx(2.0).epsilon(1e-12));
+    // Box2D: the last ball leaves, the others are (nearly) still; total momentum is kept in float.
+    int fastest = 0;
+    for (int i = 1; i < 4; ++i)
+        if (theirs[i].velocity.x() > theirs[fastest].velocity.x()) fastest = i;
+    CHECK(fastest == 3);
+    double p = 0;
+    for (const auto& b : theirs) p += 0.1 * b.velocity.x();
+    CHECK(p == doctest::Approx(0.2).epsilon(1e-5));
+}
+
+TEST_CASE("impulse compare prints both engines' answers side by side") {
+    const std::string cmd = std::string(IMPULSE_EXE) + " compare " + kDir + "/7.1-oblique-balls.toml --hz 120 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    REQUIRE(p);
+    std::string out;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    const int status = pclose(p);
+    CAPTURE(out);
+    CHECK(status == 0);
+    CHECK(out.find("Box2D 2.4 at 120 Hz") != std::string::npos);
+    CHECK(out.find("ball 1 vx after (m/s)           4.37500    4.37500") != std::string::npos);
+    CHECK(out.find("ball 2 vy after (m/s)           3.24760    3.24760") != std::string::npos);
+}
