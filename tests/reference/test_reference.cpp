@@ -350,3 +350,64 @@ TEST_CASE("impulse compare prints both engines' answers side by side") {
     CHECK(out.find("ball 1 vx after (m/s)           4.37500    4.37500") != std::string::npos);
     CHECK(out.find("ball 2 vy after (m/s)           3.24760    3.24760") != std::string::npos);
 }
+
+TEST_CASE("a projectile landing: impulse lands at the closed-form instant, Box2D within a step of it") {
+    // Ball (r = 0.1) from the origin at (3, 12) m/s onto a floor whose top is at y = -5: its
+    // bottom reaches the floor when 12 t - g t^2 / 2 - 0.1 = -5, t = (12 + sqrt(144 + 2 g 4.9)) / g.
+    const Lesson lesson = parseLesson(R"(title = "landing"
+restitution = 0.0
+gravity = [0.0, -9.81]
+[[body]]
+name = "ball"
+shape = "circle"
+radius = 0.1
+mass = 1.0
+position = [0.0, 0.0]
+velocity = [3.0, 12.0]
+[[body]]
+name = "floor"
+shape = "box"
+static = true
+size = [100.0, 1.0]
+position = [0.0, -5.5]
+)", "landing");
+    const double tLand = (12 + std::sqrt(144 + 2 * kG * 4.9)) / kG;
+    const SimulationResult exact = solveLesson(lesson);
+    CHECK(exact.collisions.front().time == doctest::Approx(tLand).epsilon(1e-12));
+    const double hz = 60;
+    Box2DSettings s;
+    s.hz = hz;
+    Box2DScene box2d(lesson, s);
+    REQUIRE(box2d.runToFirstCollision(int(10 * hz)));
+    std::printf("  projectile landing: closed form %.6f s, impulse %.6f s, Box2D step at %.6f s\n", tLand,
+                exact.collisions.front().time, box2d.lastStepStart());
+    // Box2D integrates a slightly different path (symplectic Euler) and detects at step starts.
+    CHECK(std::abs(box2d.lastStepStart() - tLand) <= 2.0 / hz);
+}
+
+TEST_CASE("Box2D clamps motion to 2 m per step; impulse keeps the speed") {
+    // A 200 m/s ball, nothing near: at 60 Hz Box2D moves it at most b2_maxTranslation = 2 m per
+    // step by scaling the velocity itself, so it keeps 120 m/s (FACTS.md). impulse's ballistic
+    // motion has no clamp: its speed stays 200 m/s until something is hit.
+    const Lesson lesson = parseLesson(R"(title = "fast"
+[[body]]
+name = "ball"
+shape = "circle"
+radius = 0.1
+mass = 1.0
+position = [0.0, 0.0]
+velocity = [200.0, 0.0]
+[[body]]
+name = "wall"
+shape = "box"
+static = true
+size = [1.0, 10.0]
+position = [100.0, 0.0]
+)", "fast");
+    Box2DScene box2d(lesson, Box2DSettings{});
+    box2d.step();
+    CHECK(box2d.bodies()[0].velocity.x() == doctest::Approx(120.0).epsilon(1e-5));
+    const SimulationResult exact = solveLesson(lesson);
+    CHECK(exact.collisions.front().before[0].velocity.x() == 200.0);
+    CHECK(exact.collisions.front().time == doctest::Approx((99.5 - 0.1) / 200.0).epsilon(1e-12));
+}
