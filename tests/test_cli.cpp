@@ -203,6 +203,20 @@ std::string titleOf(const std::string& path) {
     return std::regex_search(text, m, re) ? m[1].str() : "";
 }
 
+// A line of `impulse lessons`: "  FILE", the padding that aligns the titles, then `rest`.
+bool listsLesson(const std::string& out, const std::string& file, const std::string& rest) {
+    size_t at = 0;
+    while ((at = out.find("  " + file + " ", at)) != std::string::npos) {
+        if (at == 0 || out[at - 1] == '\n') {
+            size_t k = at + 2 + file.size();
+            while (k < out.size() && out[k] == ' ') ++k;
+            if (out.compare(k, rest.size(), rest) == 0) return true;
+        }
+        ++at;
+    }
+    return false;
+}
+
 std::vector<std::string> bundledLessonFiles() {
     std::vector<std::string> out;
     for (const auto& e : fs::directory_iterator(kLessonsDir))
@@ -718,10 +732,9 @@ TEST_CASE("cli: lessons lists every bundled lesson with its title") {
     CHECK(r.err.empty());
     CHECK_FALSE(contains(r.out, "(invalid"));
     for (const auto& f : files) {
-        const std::string line = "  " + fs::path(f).filename().string() + "  " + titleOf(f) + "\n";
-        CAPTURE(line);
+        CAPTURE(f);
         CHECK(!titleOf(f).empty());
-        CHECK(contains(r.out, line));
+        CHECK(listsLesson(r.out, fs::path(f).filename().string(), titleOf(f) + "\n"));
     }
 }
 
@@ -736,7 +749,7 @@ TEST_CASE("cli: without IMPULSE_LESSONS_DIR the bundled lessons are still found"
     const std::string dir = r.out.substr(head.size(), end - head.size());
     std::error_code ec;
     CHECK(fs::equivalent(dir, kLessonsDir, ec));
-    CHECK(contains(r.out, "  7.1-oblique-balls.toml  Exercise 7.1"));
+    CHECK(listsLesson(r.out, "7.1-oblique-balls.toml", "Exercise 7.1"));
 
     const RunResult s = runImpulse({"solve", "7.1"}, withLessonsDir(std::nullopt));
     CHECK(s.code == 0);
@@ -748,9 +761,9 @@ TEST_CASE("cli: lessons goes on past an invalid lesson in its folder") {
     CAPTURE(r.out);
     CHECK(r.code == 0);
     CHECK(contains(r.out, "Bundled lessons (" + kBadDir + "):\n"));
-    CHECK(contains(r.out, "  empty.toml  (invalid: the lesson file is empty"));
-    CHECK(contains(r.out, "  moving-apart.toml  Bad: the balls move apart\n"));  // loads; only solving fails
-    CHECK(contains(r.out, "  mass-zero.toml  (invalid: "));
+    CHECK(listsLesson(r.out, "empty.toml", "(invalid: the lesson file is empty"));
+    CHECK(listsLesson(r.out, "moving-apart.toml", "Bad: the balls move apart\n"));  // loads; only solving fails
+    CHECK(listsLesson(r.out, "mass-zero.toml", "(invalid: "));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -16,7 +16,7 @@ namespace impulse {
 CLI::App* addCompareCommand(CLI::App& app, CompareOptions& o) {
     CLI::App* cmd = app.add_subcommand("compare", "Run a lesson in impulse and in Box2D 2.4 and show both answers");
     cmd->add_option("LESSON", o.lesson, "Lesson file (.toml) or bundled lesson name")->required();
-    cmd->add_option("--hz", o.hz, "Box2D steps per second (default 60)")->check(CLI::PositiveNumber);
+    cmd->add_option("--hz", o.hz, "Box2D steps per second (default 60, at most 100000)")->check(CLI::Range(1e-3, 1e5));
     cmd->add_option("--threshold", o.threshold,
                     "Box2D's restitution threshold in m/s: slower impacts do not bounce (default 0 = exact "
                     "restitution; Box2D's own default is 1)")
@@ -99,6 +99,9 @@ int runCompare(const CompareOptions& o, const std::string& argv0) {
         return 0;
     } catch (const LessonError& e) {
         std::cerr << e.what() << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "impulse compare: error: " << e.what() << "\n";
         return 1;
     }
 #endif

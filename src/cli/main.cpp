@@ -1,6 +1,8 @@
 // impulse: the command line. Parses arguments, loads lessons, prints what the solver found.
 #include <unistd.h>
 
+#include <csignal>
+
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -66,12 +68,15 @@ int validate(const Options& o, const std::string& argv0) {
 int listLessons(const std::string& argv0) {
     const auto paths = bundledLessons(argv0);
     std::cout << "Bundled lessons (" << bundledLessonsDir(argv0) << "):\n";
+    size_t width = 0;
+    for (const auto& path : paths) width = std::max(width, std::filesystem::path(path).filename().string().size());
     for (const auto& path : paths) {
         const std::string file = std::filesystem::path(path).filename().string();
+        std::cout << "  " << file << std::string(width - file.size() + 2, ' ');
         try {
-            std::cout << "  " << file << "  " << loadLesson(path).title << "\n";
+            std::cout << loadLesson(path).title << "\n";
         } catch (const LessonError& e) {
-            std::cout << "  " << file << "  (invalid: " << e.message() << ")\n";
+            std::cout << "(invalid: " << e.message() << ")\n";
         }
     }
     if (paths.empty()) std::cout << "  (none found; set IMPULSE_LESSONS_DIR)\n";
@@ -81,6 +86,8 @@ int listLessons(const std::string& argv0) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // A pipe to ffmpeg that closes early must be an error we report, not a silent kill.
+    std::signal(SIGPIPE, SIG_IGN);
     CLI::App app{
         "impulse: worked solutions of 2D rigid-body collisions, from lesson files.\n"
         "Exact event-driven solver: each collision at its exact time, resolved with the impulse\n"
@@ -159,6 +166,9 @@ int main(int argc, char** argv) {
         return listLessons(argv0);
     } catch (const LessonError& e) {
         std::cerr << e.what() << "\n";
+        return kLessonError;
+    } catch (const std::exception& e) {  // out of memory, a filesystem failure: reported, never an abort
+        std::cerr << "impulse: error: " << e.what() << "\n";
         return kLessonError;
     }
 }

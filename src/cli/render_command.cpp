@@ -110,6 +110,8 @@ int runRender(const RenderOptions& o, const std::string& argv0) {
         std::cerr << e.what() << "\n";
     } catch (const RenderError& e) {
         std::cerr << "impulse render: error: " << e.what() << "\n";
+    } catch (const std::exception& e) {
+        std::cerr << "impulse render: error: " << e.what() << "\n";
     }
     return 1;
 }

@@ -97,7 +97,9 @@ nlohmann::ordered_json jsonReport(const Lesson& lesson, const SimulationResult& 
             j["friction"] = {{"mu", c.friction->mu},
                              {"sticking", c.friction->sticking},
                              {"sticking_impulse", c.friction->stickingImpulse},
-                             {"limit", c.friction->limit}};
+                             {"limit", c.friction->limit},
+                             {"energy_capped", c.friction->energyCapped},
+                             {"converged", c.friction->converged}};
         if (c.localFrame) {
             const auto& f = *c.localFrame;
             j["local_frame"] = {{"v1n", f.v1n}, {"v1p", f.v1p}, {"v2n", f.v2n}, {"v2p", f.v2p},

@@ -258,6 +258,9 @@ private:
                               num(f.stickingImpulse, "N s") + "; the limit is mu |j| = " + num(f.limit, "N s") + ".");
             s.lines.push_back(f.sticking ? "  Within the limit: the contact sticks (no sliding after)."
                                          : "  Beyond the limit: the contact slides, friction = mu |j| against the sliding.");
+            if (!f.converged)
+                s.lines.push_back("  WARNING: the two-point friction solve did not converge to 1e-14; these impulses "
+                                  "are approximate.");
             if (f.energyCapped)
                 s.lines.push_back("  Newton's restitution with this much friction would create energy here (Kane's "
                                   "paradox): the friction impulse is cut to the largest share that does not.");

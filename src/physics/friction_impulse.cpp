@@ -174,6 +174,7 @@ FrictionTrace frictionTwoPoints(std::array<PointTrace, 2>& pts, const Body& b1, 
         }
         r = coulombTwoPoints(pts, b1, b2, n, e, lo);
     }
+    ft.converged = r.converged;
     const TwoPointResult stick = coulombTwoPoints(pts, b1, b2, n, e, -1.0);
     ft.stickingImpulse = stick.tau[0] + stick.tau[1];
     ft.limit = mu * (r.lambda[0] + r.lambda[1]);

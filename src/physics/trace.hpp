@@ -51,6 +51,7 @@ struct FrictionTrace {
     double stickingImpulse = 0;    // the tangential impulse sticking would need (N s)
     double limit = 0;              // mu |j|
     bool energyCapped = false;     // the friction impulse was reduced so that no energy is gained
+    bool converged = true;         // two points: the Gauss-Seidel solve reached its tolerance
 };
 
 // The lecture's first method for two frictionless balls: momentum and restitution along n in

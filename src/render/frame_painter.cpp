@@ -150,8 +150,9 @@ void FramePainter::motionOverlays(Canvas& c, const std::vector<Body>& state) con
         if (b.isStatic) continue;
         const Vec2 centre = camera_.toPixel(b.position);
         const Vec2 flipY(1, -1);
+        // Momentum is drawn wider, under the velocity arrow, so it shows even where the two coincide.
         if (o.momentum)
-            c.arrow(centre, centre + (b.mass * b.velocity).cwiseProduct(flipY) * momentumScale_, w, theme_.momentum);
+            c.arrow(centre, centre + (b.mass * b.velocity).cwiseProduct(flipY) * momentumScale_, 2.2 * w, theme_.momentum);
         if (o.velocity) c.arrow(centre, centre + b.velocity.cwiseProduct(flipY) * velocityScale_, w, theme_.velocity);
         if (o.spin && std::abs(b.angularVelocity) > 1e-9) {
             const double r = camera_.toPixels(boundingRadius(b.shape)) + px(12);
@@ -262,7 +263,10 @@ void FramePainter::readouts(Canvas& c, double t, bool slow, const std::vector<Bo
     c.text(Vec2(0.5 * (camera_.width - title.x()), px(10)), lesson_.title, px(theme_.titleSize), theme_.text);
     if (settings_.overlays.time) {
         std::string s = "t = " + fixed(t, 3) + " s";
-        if (slow) s += "   (slow motion ×1/" + sig3(settings_.slowMotion) + ")";
+        if (slow) {
+            const double k = settings_.slowMotion;
+            s += "   (slow motion ×1/" + (k == std::round(k) ? fixed(k, 0) : sig3(k)) + ")";
+        }
         c.text(Vec2(margin, px(10)), s, size, theme_.text);
     }
     if (settings_.overlays.energy) {

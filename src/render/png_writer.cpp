@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -81,7 +82,7 @@ void FrameWriter::run() {
         std::string failure;
         try {
             writePng(job.first, job.second.data(), width_, height_);
-        } catch (const RenderError& e) {
+        } catch (const std::exception& e) {  // nothing may escape the thread
             failure = e.what();
         }
         {

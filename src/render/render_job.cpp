@@ -71,31 +71,78 @@ std::vector<Frame> stillFrames(const std::string& still, const SimulationResult&
     return out;
 }
 
-// Makes the output folder (true if this run created it), checks that a file can be written in
-// it, and removes the frames of an earlier render there (frame_NNNNN.png only), so the folder
-// holds exactly this render's frames.
-bool prepareOutput(const std::string& dir, bool stills) {
-    std::error_code ec;
-    const bool existed = fs::exists(dir, ec);
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir)) throw RenderError("cannot create the output folder " + dir + ": " + ec.message());
-    const fs::path probe = fs::path(dir) / ".impulse-write-test";
-    {
-        std::ofstream f(probe);
-        if (!f) {
-            if (!existed) fs::remove(dir, ec);
-            throw RenderError("cannot write into the output folder " + dir + " (permission denied?)");
+// The output folder: made if missing (remembering the highest folder this run created, so an
+// error can take them away again), checked for writing, and emptied of an earlier render's
+// frames (frame_NNNNN.png only), so it holds exactly this render's frames.
+struct OutputFolder {
+    fs::path dir;
+    fs::path createdTop;  // empty if the folder existed
+
+    static OutputFolder prepare(const std::string& dir, bool stills) {
+        OutputFolder out{fs::absolute(dir), {}};
+        std::error_code ec;
+        for (fs::path p = out.dir; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+            out.createdTop = p;
+            if (p == p.parent_path()) break;
+        }
+        fs::create_directories(out.dir, ec);
+        if (ec || !fs::is_directory(out.dir))
+            throw RenderError("cannot create the output folder " + dir + ": " + ec.message());
+        const fs::path probe = out.dir / ".impulse-write-test";
+        {
+            std::ofstream f(probe);
+            if (!f) {
+                out.removeCreated();
+                throw RenderError("cannot write into the output folder " + dir + " (permission denied?)");
+            }
+        }
+        fs::remove(probe, ec);
+        if (!stills)
+            for (const auto& entry : fs::directory_iterator(out.dir, ec)) {
+                const std::string name = entry.path().filename().string();
+                const bool frame = name.size() == 15 && name.rfind("frame_", 0) == 0 && name.substr(11) == ".png" &&
+                                   name.find_first_not_of("0123456789", 6) == 11;
+                if (frame && entry.is_regular_file()) fs::remove(entry.path(), ec);
+            }
+        return out;
+    }
+
+    // Removes the folders this run created, innermost first, as long as they are empty.
+    void removeCreated() const {
+        if (createdTop.empty()) return;
+        std::error_code ec;
+        for (fs::path p = dir;; p = p.parent_path()) {
+            if (!fs::is_empty(p, ec) || !fs::remove(p, ec)) break;
+            if (p == createdTop) break;
         }
     }
-    fs::remove(probe, ec);
-    if (!stills)
-        for (const auto& entry : fs::directory_iterator(dir, ec)) {
-            const std::string name = entry.path().filename().string();
-            const bool frame = name.size() == 15 && name.rfind("frame_", 0) == 0 && name.substr(11) == ".png" &&
-                               name.find_first_not_of("0123456789", 6) == 11;
-            if (frame && entry.is_regular_file()) fs::remove(entry.path(), ec);
-        }
-    return !existed;
+};
+
+// The motion to draw: the lesson's own run decides the default time range; the run is then
+// extended to the end of that range (and to any still asked for), so bodies keep colliding
+// after the lesson's first collision. A run the exact solver cannot finish is an error, never
+// drawn past the point where it stopped.
+// Fills in s.from and s.to from the lesson's own run when they are not given, so the frames, the
+// camera and the extended run all cover the same range.
+SimulationResult motionFor(const Lesson& lesson, RenderSettings& s, const RenderJob& job) {
+    const SimulationResult first = solveLesson(lesson);
+    const auto [defFrom, defTo] = defaultTimeRange(first, lesson.settings.duration);
+    if (!s.from) s.from = defFrom;
+    if (!s.to) s.to = std::max(defTo, *s.from);
+    double end = std::max(*s.to, lesson.settings.duration.value_or(0.0));
+    if (job.still && *job.still != "impact") {
+        char* e = nullptr;
+        const double t = std::strtod(job.still->c_str(), &e);
+        if (e != job.still->c_str() && *e == '\0' && std::isfinite(t)) end = std::max(end, t);
+    }
+    WorldSettings ws = lesson.settings;
+    ws.duration = end;
+    if (!(end > 0)) return first;
+    SimulationResult result = simulate(lesson.bodies, ws);
+    if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents)
+        throw RenderError("the motion cannot be computed up to t = " + std::to_string(end) + " s: " + result.problem +
+                          " (render a shorter range with --to)");
+    return result;
 }
 
 }  // namespace
@@ -104,38 +151,32 @@ RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, co
                            const std::string& argv0) {
     const auto started = std::chrono::steady_clock::now();
     RenderSettings s = given;
+    // Phase: everything that can fail cheaply fails before anything is drawn or written.
     if (s.width < 1 || s.height < 1 || s.width > OffscreenContext::kMaxSize || s.height > OffscreenContext::kMaxSize)
         throw RenderError("--size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                           " is out of range (1 to " + std::to_string(OffscreenContext::kMaxSize) + " each way)");
     if (!(s.fps > 0) || !std::isfinite(s.fps)) throw RenderError("--fps must be greater than 0");
     if (job.outDir.empty()) throw RenderError("--out DIR is required: the folder for the frames");
-
-    // Everything that can fail cheaply fails before any frame is drawn.
+    if (!job.video.empty() && job.still) throw RenderError("--video and --still cannot be combined");
+    if (!job.video.empty()) VideoPipe::checkPath(job.video);
     const Theme theme = loadTheme(s.theme, argv0);
     const FontAtlas font(theme.fontPath);
-    std::optional<VideoPipe> video;
-    if (!job.video.empty() && job.still) throw RenderError("--video and --still cannot be combined");
 
-    // The motion: the lesson's own run decides the default time range; the run is then extended
-    // to the end of that range, so bodies keep colliding after the lesson's first collision.
-    const SimulationResult first = solveLesson(lesson);
-    const auto [defFrom, defTo] = defaultTimeRange(first, lesson.settings.duration);
-    const double end = s.to.value_or(defTo);
-    WorldSettings ws = lesson.settings;
-    ws.duration = std::max(end, lesson.settings.duration.value_or(0.0));
-    const SimulationResult result = ws.duration > 0 ? simulate(lesson.bodies, ws) : first;
-
+    // Phase: the motion and the frames.
+    const SimulationResult result = motionFor(lesson, s, job);
     std::vector<Frame> frames;
-    std::vector<double> times;
+    std::vector<double> framed;  // the instants the camera frames
     if (job.still) {
         frames = stillFrames(*job.still, result, s.fps);
-        for (const auto& f : frames) times.push_back(f.time);
         if (frames.empty()) throw RenderError("--still impact: this lesson has no collision to show");
+        // Stills are framed like the animation they come from (the whole motion).
+        framed = makeTimeline(result, s, lesson.settings.duration).times;
+        for (const auto& f : frames) framed.push_back(f.time);
     } else {
         const Timeline tl = makeTimeline(result, s, lesson.settings.duration);
         s.from = tl.from;
         s.to = tl.to;
-        times = tl.times;
+        framed = tl.times;
         for (size_t k = 0; k < tl.times.size(); ++k) {
             bool slow = false;
             if (s.slowMotion > 1)
@@ -143,31 +184,30 @@ RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, co
             frames.push_back({tl.times[k], frameName(int(k)), slow});
         }
     }
-    if (!s.from) s.from = times.front();
-    if (!s.to) s.to = times.back();
-
-    // Every option is checked by now: only then is the output folder made (or emptied of old frames).
-    if (!job.video.empty()) VideoPipe::checkPath(job.video);
-    const bool createdFolder = prepareOutput(job.outDir, job.still.has_value());
-    const Camera camera = frameMotion(result, times, s.width, s.height, s.camera);
-    OffscreenContext gl(s.width, s.height);
-    Canvas canvas(s.width, s.height, font);
-    const FramePainter painter(lesson, result, theme, camera, s);
-    if (!job.video.empty()) video.emplace(job.video, s.width, s.height, s.fps);
+    const Camera camera = frameMotion(result, framed, s.width, s.height, s.camera);
 
     RenderSummary summary;
     summary.width = s.width;
     summary.height = s.height;
-    summary.from = *s.from;
-    summary.to = *s.to;
+    summary.from = job.still ? frames.front().time : *s.from;
+    summary.to = job.still ? frames.back().time : *s.to;
+
+    // Phase: draw and write. From the moment the folder exists, an error takes back what this
+    // run wrote (frames, the video, folders it created) unless asked to keep it.
+    const OutputFolder out = OutputFolder::prepare(job.outDir, job.still.has_value());
     try {
+        OffscreenContext gl(s.width, s.height);
+        Canvas canvas(s.width, s.height, font);
+        const FramePainter painter(lesson, result, theme, camera, s);
+        std::optional<VideoPipe> video;
+        if (!job.video.empty()) video.emplace(job.video, s.width, s.height, s.fps);
         FrameWriter writer(s.width, s.height);
         std::vector<std::uint8_t> rgb;
         for (size_t k = 0; k < frames.size(); ++k) {
             painter.paint(canvas, frames[k].time, frames[k].slow);
             gl.readRGB(rgb);
             if (video) video->write(rgb);
-            const std::string path = (fs::path(job.outDir) / frames[k].file).string();
+            const std::string path = (out.dir / frames[k].file).string();
             summary.files.push_back(path);
             writer.push(path, rgb);
             if (job.progress) job.progress(int(k + 1), int(frames.size()));
@@ -179,10 +219,13 @@ RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, co
             std::error_code ec;
             for (const auto& f : summary.files)
                 if (fs::is_regular_file(f, ec)) fs::remove(f, ec);  // only what this run wrote
-            if (createdFolder && fs::is_empty(job.outDir, ec)) fs::remove(job.outDir, ec);
+            if (!job.video.empty() && fs::is_regular_file(job.video, ec)) fs::remove(job.video, ec);
+            out.removeCreated();
         }
         throw;
     }
+    // The files as the user named the folder.
+    for (auto& f : summary.files) f = (fs::path(job.outDir) / fs::path(f).filename()).string();
     summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return summary;
 }

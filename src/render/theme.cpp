@@ -17,8 +17,9 @@ namespace {
 Rgba parseColor(const std::string& file, const toml::table& t, const std::string& key) {
     const auto* node = t.get(key);
     const auto fail = [&](const std::string& why) {
-        const int line = node ? int(node->source().begin.line) : 0;
-        return RenderError(file + (line ? ":" + std::to_string(line) : "") + ": error: colors." + key + ": " + why);
+        std::string where = file;  // appended piece by piece: GCC 12's false -Wrestrict (PR 105329)
+        if (node) where.append(":").append(std::to_string(node->source().begin.line));
+        return RenderError(where.append(": error: colors.").append(key).append(": ").append(why));
     };
     if (!node) throw fail("missing colour");
     const auto s = node->value<std::string>();
@@ -37,7 +38,12 @@ Rgba parseColor(const std::string& file, const toml::table& t, const std::string
 std::string findFont(const std::string& name, const std::string& themeDir, const std::string& argv0) {
     std::error_code ec;
     const fs::path exeDir = fs::read_symlink("/proc/self/exe", ec).parent_path();
-    for (const fs::path& p : {fs::path(name), fs::path(themeDir) / name, exeDir / "../share/impulse/assets" / name,
+    // An absolute path as given; otherwise beside the theme file, the installed assets, the source
+    // assets, the system's DejaVu folder: never the current directory, so output does not depend
+    // on where impulse is run from.
+    const fs::path given = fs::path(name).is_absolute() ? fs::path(name) : fs::path();
+    for (const fs::path& p : {given, themeDir.empty() ? fs::path() : fs::path(themeDir) / name,
+                              exeDir / "../share/impulse/assets" / name,
                               fs::path(IMPULSE_SOURCE_ASSETS_DIR) / name,
                               fs::path("/usr/share/fonts/truetype/dejavu") / name})
         if (!p.empty() && fs::is_regular_file(p, ec)) return p.string();

@@ -46,7 +46,7 @@ VideoPipe::~VideoPipe() {
 
 void VideoPipe::write(const std::vector<std::uint8_t>& rgb) {
     if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size())
-        throw RenderError("ffmpeg stopped taking frames for " + path_);
+        throw RenderError("ffmpeg stopped taking frames for " + path_ + " (see its message above)");
 }
 
 void VideoPipe::finish() {

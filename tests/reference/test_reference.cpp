@@ -210,6 +210,7 @@ TEST_CASE("a ball dropped with e in {0.3, 0.5, 0.8, 1}: bounce heights e^(2n) h0
     // last: an e = 1 ball gains about v0 dt per bounce (v0 = sqrt(2 g h0) = 4.43 m/s, dt = 1/240:
     // 0.0185 m; measured here 0.0186 m). The allowance is 2 v0 dt per bounce so far, plus 1 mm for
     // sampling the apex only at the steps. impulse is exact (1e-9).
+    // (Bound used below: apex - e^2n h0 within [-1 mm, n v0 dt + 2 mm].)
     for (double e : {0.3, 0.5, 0.8, 1.0}) {
         CAPTURE(e);
         char text[512];
@@ -258,7 +259,9 @@ position = [0.0, -0.5]
             std::printf("  e = %.1f bounce %d: e^2n h0 = %.5f m, impulse %.5f, Box2D %.5f m\n", e, k + 1, expected,
                         exactApex, apex[k]);
             CHECK(exactApex == doctest::Approx(expected).epsilon(1e-9));
-            CHECK(std::abs(apex[k] - expected) <= 2 * (k + 1) * impact * dt + 1e-3);
+            // Box2D's bounces rise higher, by about v0 dt more with each bounce, never lower.
+            CHECK(apex[k] >= expected - 1e-3);
+            CHECK(apex[k] - expected <= (k + 1) * impact * dt + 2e-3);
         }
     }
 }
@@ -331,6 +334,9 @@ TEST_CASE("Newton's cradle with small gaps: the last ball leaves with the first 
     for (int i = 1; i < 4; ++i)
         if (theirs[i].velocity.x() > theirs[fastest].velocity.x()) fastest = i;
     CHECK(fastest == 3);
+    // Box2D too: the last ball leaves at the first one's 2 m/s (float), the others stop.
+    CHECK(theirs[3].velocity.x() == doctest::Approx(2.0).epsilon(1e-4));
+    for (int i = 0; i < 3; ++i) CHECK(std::abs(theirs[i].velocity.x()) < 1e-4);
     double p = 0;
     for (const auto& b : theirs) p += 0.1 * b.velocity.x();
     CHECK(p == doctest::Approx(0.2).epsilon(1e-5));
