@@ -234,24 +234,52 @@ void FramePainter::impactOverlays(Canvas& c, double t) const {
 void FramePainter::labels(Canvas& c, const std::vector<Body>& state) const {
     if (!settings_.overlays.labels) return;
     const double size = px(theme_.labelSize);
+    struct Label {
+        std::string line1, line2;
+        Vec2 s1, s2;
+        double cx, y;  // centre x, top
+        bool isStatic;
+        double width() const { return std::max(s1.x(), s2.x()); }
+        double height() const { return s1.y() + (line2.empty() ? 0 : s2.y()); }
+    };
+    std::vector<Label> placed;
     for (size_t i = 0; i < state.size(); ++i) {
         const Body& b = state[i];
         // Above the body, clear of it: the label never covers what it names.
         const Vec2 centre = camera_.toPixel(b.position);
         const double top = centre.y() - camera_.toPixels(boundingRadius(b.shape)) - px(8);
-        std::string line1 = lesson_.names[i];
-        std::string line2;
+        Label l;
+        l.line1 = lesson_.names[i];
         if (!b.isStatic) {
-            line2 = "m = " + sig3(b.mass) + " kg   |v| = " + sig3(b.velocity.norm()) + " m/s";
-            if (result_.models.rotation) line2 += "   ω = " + sig3(b.angularVelocity) + " rad/s";
+            l.line2 = "m = " + sig3(b.mass) + " kg   |v| = " + sig3(b.velocity.norm()) + " m/s";
+            if (result_.models.rotation) l.line2 += "   ω = " + sig3(b.angularVelocity) + " rad/s";
         }
-        const Vec2 s1 = c.measure(line1, size), s2 = c.measure(line2, 0.85 * size);
-        const double height = s1.y() + (line2.empty() ? 0 : s2.y());
-        double y = top - height - (settings_.overlays.spin ? px(14) : 0);
-        if (b.isStatic) y = centre.y() - 0.5 * s1.y();  // static bodies are named on themselves
-        plateText(c, Vec2(centre.x() - 0.5 * s1.x(), y), line1, size, theme_.text, theme_.background);
-        if (!line2.empty())
-            plateText(c, Vec2(centre.x() - 0.5 * s2.x(), y + s1.y()), line2, 0.85 * size, theme_.mutedText,
+        l.s1 = c.measure(l.line1, size);
+        l.s2 = c.measure(l.line2, 0.85 * size);
+        l.cx = centre.x();
+        l.isStatic = b.isStatic;
+        l.y = b.isStatic ? centre.y() - 0.5 * l.s1.y()  // static bodies are named on themselves
+                         : top - l.height() - (settings_.overlays.spin ? px(14) : 0);
+        // Labels of moving bodies never overlap each other: a later one moves up above an earlier.
+        if (!b.isStatic)
+            for (bool moved = true; moved;) {
+                moved = false;
+                for (const Label& o : placed) {
+                    if (o.isStatic) continue;
+                    const bool apartX = std::abs(o.cx - l.cx) >= 0.5 * (o.width() + l.width()) + px(6);
+                    const bool apartY = l.y + l.height() + px(2) <= o.y || o.y + o.height() + px(2) <= l.y;
+                    if (!apartX && !apartY) {
+                        l.y = o.y - l.height() - px(4);
+                        moved = true;
+                    }
+                }
+            }
+        placed.push_back(l);
+    }
+    for (const Label& l : placed) {
+        plateText(c, Vec2(l.cx - 0.5 * l.s1.x(), l.y), l.line1, size, theme_.text, theme_.background);
+        if (!l.line2.empty())
+            plateText(c, Vec2(l.cx - 0.5 * l.s2.x(), l.y + l.s1.y()), l.line2, 0.85 * size, theme_.mutedText,
                       theme_.background);
     }
 }
