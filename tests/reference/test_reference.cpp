@@ -158,25 +158,38 @@ TEST_CASE("the seed exercises started with gaps: impulse stays exact, Box2D's er
     }
 }
 
-TEST_CASE("free flight under gravity: impulse is the closed form, Box2D its semi-implicit Euler recurrence") {
-    // A projectile with a distant floor (Box2D needs nothing else; impulse needs something to hit).
-    const Lesson lesson = parseLesson(R"(title = "projectile"
+namespace {
+// A lesson of one ball (r = 0.1 m, 1 kg) over a static floor box, under gravity: the scene of the
+// free-flight, landing and bounce comparisons. `duration` <= 0 leaves it out.
+Lesson ballOverFloor(const char* title, double e, double duration, const Vec2& position, const Vec2& velocity,
+                     const Vec2& floorSize, const Vec2& floorCentre) {
+    char text[1024];
+    std::snprintf(text, sizeof text, R"(title = "%s"
+restitution = %.17g
 gravity = [0.0, -9.81]
-duration = 2.0
+%s
 [[body]]
 name = "ball"
 shape = "circle"
 radius = 0.1
 mass = 1.0
-position = [0.0, 0.0]
-velocity = [3.0, 12.0]
+position = [%.17g, %.17g]
+velocity = [%.17g, %.17g]
 [[body]]
 name = "floor"
 shape = "box"
 static = true
-size = [100.0, 1.0]
-position = [0.0, -100.0]
-)", "projectile");
+size = [%.17g, %.17g]
+position = [%.17g, %.17g]
+)", title, e, duration > 0 ? ("duration = " + std::to_string(duration)).c_str() : "", position.x(), position.y(),
+                  velocity.x(), velocity.y(), floorSize.x(), floorSize.y(), floorCentre.x(), floorCentre.y());
+    return parseLesson(text, title);
+}
+}  // namespace
+
+TEST_CASE("free flight under gravity: impulse is the closed form, Box2D its semi-implicit Euler recurrence") {
+    // A projectile with a distant floor (Box2D needs nothing else; impulse needs something to hit).
+    const Lesson lesson = ballOverFloor("projectile", 1.0, 2.0, Vec2(0, 0), Vec2(3, 12), Vec2(100, 1), Vec2(0, -100));
     WorldSettings ws = lesson.settings;
     const SimulationResult exact = simulate(lesson.bodies, ws);
     const double hz = 60, dt = 1 / hz;
@@ -213,25 +226,7 @@ TEST_CASE("a ball dropped with e in {0.3, 0.5, 0.8, 1}: bounce heights e^(2n) h0
     // (Bound used below: apex - e^2n h0 within [-1 mm, n v0 dt + 2 mm].)
     for (double e : {0.3, 0.5, 0.8, 1.0}) {
         CAPTURE(e);
-        char text[512];
-        std::snprintf(text, sizeof text, R"(title = "drop"
-restitution = %g
-gravity = [0.0, -9.81]
-duration = 3.0
-[[body]]
-name = "ball"
-shape = "circle"
-radius = 0.1
-mass = 1.0
-position = [0.0, 1.1]
-[[body]]
-name = "floor"
-shape = "box"
-static = true
-size = [10.0, 1.0]
-position = [0.0, -0.5]
-)", e);
-        const Lesson lesson = parseLesson(text, "drop");
+        const Lesson lesson = ballOverFloor("drop", e, 3.0, Vec2(0, 1.1), Vec2::Zero(), Vec2(10, 1), Vec2(0, -0.5));
         const double h0 = 1.0, hz = 240, dt = 1 / hz;
         const SimulationResult exact = solveLesson(lesson);
         Box2DSettings s;
@@ -360,23 +355,7 @@ TEST_CASE("impulse compare prints both engines' answers side by side") {
 TEST_CASE("a projectile landing: impulse lands at the closed-form instant, Box2D within a step of it") {
     // Ball (r = 0.1) from the origin at (3, 12) m/s onto a floor whose top is at y = -5: its
     // bottom reaches the floor when 12 t - g t^2 / 2 - 0.1 = -5, t = (12 + sqrt(144 + 2 g 4.9)) / g.
-    const Lesson lesson = parseLesson(R"(title = "landing"
-restitution = 0.0
-gravity = [0.0, -9.81]
-[[body]]
-name = "ball"
-shape = "circle"
-radius = 0.1
-mass = 1.0
-position = [0.0, 0.0]
-velocity = [3.0, 12.0]
-[[body]]
-name = "floor"
-shape = "box"
-static = true
-size = [100.0, 1.0]
-position = [0.0, -5.5]
-)", "landing");
+    const Lesson lesson = ballOverFloor("landing", 0.0, 0.0, Vec2(0, 0), Vec2(3, 12), Vec2(100, 1), Vec2(0, -5.5));
     const double tLand = (12 + std::sqrt(144 + 2 * kG * 4.9)) / kG;
     const SimulationResult exact = solveLesson(lesson);
     CHECK(exact.collisions.front().time == doctest::Approx(tLand).epsilon(1e-12));
