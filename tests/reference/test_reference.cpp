@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <random>
 
 #include "lesson/lesson.hpp"
 #include "reference/box2d_reference.hpp"
@@ -395,4 +396,110 @@ position = [100.0, 0.0]
     const SimulationResult exact = solveLesson(lesson);
     CHECK(exact.collisions.front().before[0].velocity.x() == 200.0);
     CHECK(exact.collisions.front().time == doctest::Approx((99.5 - 0.1) / 200.0).epsilon(1e-12));
+}
+
+namespace {
+// A lesson from bodies placed in code (positions exact to 17 digits), for random scenes.
+struct Placed {
+    bool box;
+    double a, b;  // radius, or width and height
+    double mass;
+    Vec2 position;
+    double angleDeg;
+    Vec2 velocity;
+    double spin;
+};
+Lesson lessonOf(const std::vector<Placed>& bodies, double e);
+// The same lesson with the bodies placed as given, skipping the loader's overlap check (Box2D's
+// copy may overlap by a hair on purpose).
+Lesson withPositions(const std::vector<Placed>& bodies, const Lesson& like) {
+    Lesson out = like;
+    for (size_t i = 0; i < bodies.size(); ++i) out.bodies[i].position = bodies[i].position;
+    return out;
+}
+Lesson lessonOf(const std::vector<Placed>& bodies, double e) {
+    std::string text = "title = \"random\"\nrestitution = " + std::to_string(e) + "\n";
+    char buf[512];
+    for (size_t i = 0; i < bodies.size(); ++i) {
+        const Placed& p = bodies[i];
+        if (p.box)
+            std::snprintf(buf, sizeof buf, "[[body]]\nname = \"b%zu\"\nshape = \"box\"\nsize = [%.17g, %.17g]\n", i, p.a, p.b);
+        else
+            std::snprintf(buf, sizeof buf, "[[body]]\nname = \"b%zu\"\nshape = \"circle\"\nradius = %.17g\n", i, p.a);
+        text += buf;
+        std::snprintf(buf, sizeof buf,
+                      "mass = %.17g\nposition = [%.17g, %.17g]\nangle = %.17g\nvelocity = [%.17g, %.17g]\n"
+                      "angular_velocity = %.17g\n",
+                      p.mass, p.position.x(), p.position.y(), p.angleDeg, p.velocity.x(), p.velocity.y(), p.spin);
+        text += buf;
+    }
+    return parseLesson(text, "random");
+}
+}  // namespace
+
+TEST_CASE("exercises no one wrote: random touching pairs agree with Box2D after the impact") {
+    // Circles of any size and mass at any angle, a circle on any face of a turned box, and a turned
+    // box's corner on a box's face, each pair spinning and approaching, placed exactly touching.
+    // Settings: one step at 60 Hz, threshold 0. Box2D's polygon skin moves the contact point along
+    // n only, which changes no (r x n): the impulses agree. Tolerance: Box2D's float, 1e-4 of the
+    // largest speed involved.
+    std::mt19937_64 rng(11);
+    auto U = [&](double lo, double hi) { return lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53; };
+    int compared = 0;
+    for (int k = 0; k < 60; ++k) {
+        const int kind = k % 3;
+        const double angle = U(0, 2 * M_PI);
+        const Vec2 n(std::cos(angle), std::sin(angle));  // from body 1 toward body 2
+        std::vector<Placed> bodies;
+        if (kind == 0) {  // circle - circle along n
+            const double r1 = U(0.2, 2), r2 = U(0.2, 2);
+            bodies = {{false, r1, 0, U(0.1, 10), Vec2::Zero(), 0, 3.0 * n + Vec2(U(-2, 2), U(-2, 2)), U(-3, 3)},
+                      {false, r2, 0, U(0.1, 10), (r1 + r2) * n, 0, Vec2(U(-2, 2), U(-2, 2)), U(-3, 3)}};
+        } else if (kind == 1) {  // a circle on the +x face of a box turned by `angle`
+            const double w = U(0.5, 3), h = U(0.5, 3), r = U(0.2, 1.5), along = U(-0.45, 0.45) * h;
+            const Vec2 local(0.5 * w + r, along);
+            const Vec2 centre = rotate(local, angle);
+            bodies = {{true, w, h, U(0.1, 10), Vec2::Zero(), angle * 180 / M_PI, 3.0 * n + Vec2(U(-1, 1), U(-1, 1)), U(-3, 3)},
+                      {false, r, 0, U(0.1, 10), centre, 0, Vec2(U(-1, 1), U(-1, 1)), U(-3, 3)}};
+        } else {  // box 2's corner (turned 10..80 deg) on box 1's +x face, box 1 turned by `angle`
+            const double w1 = U(1, 3), h1 = U(1, 3), w2 = U(0.5, 2), h2 = U(0.5, 2), turn = U(10, 80) * M_PI / 180;
+            // Box 2's corner nearest -x after the turn sits at a point of box 1's +x face.
+            const Box b2{w2, h2};
+            Vec2 corner = Vec2::Zero();
+            double minX = 1e9;
+            for (const Vec2& c : b2.corners()) {
+                const Vec2 rc = rotate(c, turn);
+                if (rc.x() < minX) minX = rc.x(), corner = rc;
+            }
+            const Vec2 contactLocal(0.5 * w1, U(-0.4, 0.4) * h1);
+            const Vec2 centre2Local = contactLocal - corner;
+            bodies = {{true, w1, h1, U(0.1, 10), Vec2::Zero(), angle * 180 / M_PI, 3.0 * n, U(-2, 2)},
+                      {true, w2, h2, U(0.1, 10), rotate(centre2Local, angle), (angle + turn) * 180 / M_PI,
+                       Vec2(U(-1, 1), U(-1, 1)), U(-2, 2)}};
+        }
+        const Lesson lesson = lessonOf(bodies, U(0, 1));
+        SimulationResult exact;
+        try {
+            exact = solveLesson(lesson);
+        } catch (const LessonError&) {
+            continue;  // they separate at the start (the random spins and velocities can do that)
+        }
+        const CollisionRecord& c = exact.collisions.front();
+        if (c.time != 0) continue;
+        CAPTURE(k);
+        CAPTURE(kind);
+        // Box2D makes a circle-circle contact only once they overlap (FACTS.md): for it, ball 2
+        // starts 2e-6 m into ball 1 along n, which turns no normal by more than 1e-5 rad.
+        std::vector<Placed> forBox2D = bodies;
+        if (kind == 0) forBox2D[1].position -= 2e-6 * n;
+        Box2DScene box2d(withPositions(forBox2D, lesson), Box2DSettings{});
+        REQUIRE(box2d.runToFirstCollision(1));
+        double scale = 1;
+        for (const auto& s : c.before) scale = std::max(scale, s.velocity.norm() + std::abs(s.angularVelocity));
+        CHECK(afterDifference(c, box2d.bodies()) < 1e-4 * scale);
+        CHECK(c.audit.conserved);
+        ++compared;
+    }
+    MESSAGE(compared << " random touching pairs compared with Box2D");
+    CHECK(compared >= 30);
 }
