@@ -58,13 +58,13 @@ int runCompare(const CompareOptions& o, const std::string& argv0) {
         bs.bullet = o.bullet;
         reference::Box2DScene box2d(lesson, bs);
         const int maxSteps = int(std::ceil((c.time + 1.0) * o.hz)) + 1;
-        const bool hit = box2d.runToFirstCollision(maxSteps);
+        const bool hit = box2d.runToFirstCollision(c.body1, c.body2, maxSteps);
         std::printf("%s\nimpulse (exact, event-driven) against Box2D 2.4 at %g Hz, restitution threshold %g m/s%s\n\n",
                     lesson.title.c_str(), o.hz, o.threshold, o.bullet ? ", bullets" : "");
         std::printf("First collision: %s and %s\n", lesson.names[c.body1].c_str(), lesson.names[c.body2].c_str());
         std::printf("  %-28s %10s %10s %10s\n", "", "impulse", "Box2D", "Box2D-imp");
         if (!hit) {
-            std::printf("  Box2D found no collision within %d steps.\n", maxSteps);
+            std::printf("  Box2D found no collision of this pair within %d steps.\n", maxSteps);
             return 0;
         }
         row("time of impact (s)", c.time, box2d.lastStepStart());

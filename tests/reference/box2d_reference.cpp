@@ -2,6 +2,7 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace impulse::reference {
@@ -11,11 +12,18 @@ namespace {
 // Counts the steps in which a contact's solver applied a normal impulse.
 class ImpulseListener : public b2ContactListener {
 public:
-    void PostSolve(b2Contact*, const b2ContactImpulse* impulse) override {
-        for (int k = 0; k < impulse->count; ++k)
-            if (impulse->normalImpulses[k] > 0) sawImpulse = true;
+    void PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) override {
+        bool any = false;
+        for (int k = 0; k < impulse->count; ++k) any = any || impulse->normalImpulses[k] > 0;
+        if (!any) return;
+        sawImpulse = true;
+        // Body indices were stored as user data when the world was built.
+        const auto a = contact->GetFixtureA()->GetBody()->GetUserData().pointer;
+        const auto b = contact->GetFixtureB()->GetBody()->GetUserData().pointer;
+        pairs.push_back({int(std::min(a, b)), int(std::max(a, b))});
     }
     bool sawImpulse = false;
+    std::vector<std::pair<int, int>> pairs;  // pairs with an impulse in the last step
 };
 
 }  // namespace
@@ -41,6 +49,7 @@ Box2DScene::Box2DScene(const Lesson& lesson, const Box2DSettings& s) : settings_
         def.angularVelocity = float(b.angularVelocity);
         def.bullet = s.bullet;
         def.allowSleep = false;  // a resting body must keep being simulated
+        def.userData.pointer = world_->bodies.size();
         b2Body* body = world_->world.CreateBody(&def);
         b2FixtureDef fd;
         b2CircleShape circle;
@@ -70,12 +79,23 @@ Box2DScene::~Box2DScene() = default;
 
 void Box2DScene::step() {
     world_->listener.sawImpulse = false;
+    world_->listener.pairs.clear();
     world_->world.Step(float(1.0 / settings_.hz), settings_.velocityIterations, settings_.positionIterations);
     if (world_->listener.sawImpulse) ++world_->contactSteps;
     ++steps_;
 }
 
 int Box2DScene::contactSteps() const { return world_->contactSteps; }
+
+bool Box2DScene::runToFirstCollision(int i, int j, int maxSteps) {
+    const std::pair<int, int> wanted{std::min(i, j), std::max(i, j)};
+    for (int k = 0; k < maxSteps; ++k) {
+        step();
+        for (const auto& p : world_->listener.pairs)
+            if (p == wanted) return true;
+    }
+    return false;
+}
 
 bool Box2DScene::runToFirstCollision(int maxSteps) {
     for (int k = 0; k < maxSteps; ++k) {

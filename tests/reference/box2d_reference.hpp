@@ -53,6 +53,9 @@ public:
     // Steps until the first step whose solver applied an impulse (at most maxSteps); returns
     // whether one happened. The bodies are then just after that step.
     bool runToFirstCollision(int maxSteps);
+    // The same for the contact between bodies i and j (lesson indices) only, so that, say, a body
+    // resting on the floor from the start is not taken for the collision under study.
+    bool runToFirstCollision(int i, int j, int maxSteps);
 
 private:
     struct World;
