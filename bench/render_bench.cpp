@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
         const SimulationResult result = simulate(lesson.bodies, ws);
         const Timeline tl = makeTimeline(result, s, ws.duration);
         s.from = tl.from, s.to = tl.to;
-        const Theme theme = loadTheme("light", argv[0]);
+        const Theme theme = loadTheme("light");
         const FontAtlas font(theme.fontPath);
         const Camera cam = frameMotion(result, tl.times, w, h, std::nullopt);
         OffscreenContext gl(w, h);
@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
             if (done == std::min(100, total)) early = residentKiB();
             if (done == total) late = residentKiB();
         };
-        const RenderSummary r = renderLesson(lesson, e2e, job, argv[0]);
+        const RenderSummary r = renderLesson(lesson, e2e, job);
         std::printf("  end to end: %zu frames in %.2f s = %.1f frames/s (the floor measured in FACTS.md: %s)\n",
                     r.files.size(), r.seconds, r.files.size() / r.seconds, w == 1280 ? "95 fps" : "60 fps");
         std::printf("  resident memory after frame 100 / after the last frame: %ld / %ld KiB\n", early, late);

@@ -286,7 +286,7 @@ RenderJob jobIn(const std::string& dir) {
 }
 
 RenderSummary render(const Lesson& lesson, const RenderSettings& s, const RenderJob& job) {
-    return renderLesson(lesson, s, job, kExe);
+    return renderLesson(lesson, s, job);
 }
 
 // Runs a render that must fail with a RenderError; returns its message.

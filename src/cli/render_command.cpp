@@ -97,7 +97,7 @@ int runRender(const RenderOptions& o, const std::string& argv0) {
                           << "/" << total << " frames" << std::flush;
                 if (done == total) std::cerr << "\n";
             };
-        const RenderSummary r = renderLesson(lesson, s, job, argv0);
+        const RenderSummary r = renderLesson(lesson, s, job);
         if (!o.quiet) {
             std::cout << "wrote " << r.files.size() << " frame" << (r.files.size() == 1 ? "" : "s") << " (" << r.width
                       << "x" << r.height << ", t = " << r.from << " to " << r.to << " s) to " << o.out << " in "

@@ -147,8 +147,7 @@ SimulationResult motionFor(const Lesson& lesson, RenderSettings& s, const Render
 
 }  // namespace
 
-RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, const RenderJob& job,
-                           const std::string& argv0) {
+RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, const RenderJob& job) {
     const auto started = std::chrono::steady_clock::now();
     RenderSettings s = given;
     // Phase: everything that can fail cheaply fails before anything is drawn or written.
@@ -159,7 +158,7 @@ RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, co
     if (job.outDir.empty()) throw RenderError("--out DIR is required: the folder for the frames");
     if (!job.video.empty() && job.still) throw RenderError("--video and --still cannot be combined");
     if (!job.video.empty()) VideoPipe::checkPath(job.video);
-    const Theme theme = loadTheme(s.theme, argv0);
+    const Theme theme = loadTheme(s.theme);
     const FontAtlas font(theme.fontPath);
 
     // Phase: the motion and the frames.

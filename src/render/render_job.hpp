@@ -31,7 +31,6 @@ RenderSettings settingsFromLesson(const Lesson& lesson);
 
 // Throws RenderError (bad option, GL or font failure, unwritable output) or LessonError.
 // On error, the frames written by this run are removed unless job.keepPartial.
-RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& settings, const RenderJob& job,
-                           const std::string& argv0);
+RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& settings, const RenderJob& job);
 
 }  // namespace impulse

@@ -35,7 +35,7 @@ Rgba parseColor(const std::string& file, const toml::table& t, const std::string
     return {v[0] / 255.0f, v[1] / 255.0f, v[2] / 255.0f, v[3] / 255.0f};
 }
 
-std::string findFont(const std::string& name, const std::string& themeDir, const std::string& argv0) {
+std::string findFont(const std::string& name, const std::string& themeDir) {
     std::error_code ec;
     const fs::path exeDir = fs::read_symlink("/proc/self/exe", ec).parent_path();
     // An absolute path as given; otherwise beside the theme file, the installed assets, the source
@@ -47,13 +47,12 @@ std::string findFont(const std::string& name, const std::string& themeDir, const
                               fs::path(IMPULSE_SOURCE_ASSETS_DIR) / name,
                               fs::path("/usr/share/fonts/truetype/dejavu") / name})
         if (!p.empty() && fs::is_regular_file(p, ec)) return p.string();
-    (void)argv0;
     throw RenderError("cannot find the font '" + name + "' (install fonts-dejavu-core, or set 'font' in the theme)");
 }
 
 }  // namespace
 
-Theme loadTheme(const std::string& nameOrPath, const std::string& argv0) {
+Theme loadTheme(const std::string& nameOrPath) {
     std::string text, file, dir;
     if (nameOrPath == "light") text = kEmbedded_theme_light_toml, file = "assets/theme-light.toml";
     else if (nameOrPath == "dark") text = kEmbedded_theme_dark_toml, file = "assets/theme-dark.toml";
@@ -76,7 +75,7 @@ Theme loadTheme(const std::string& nameOrPath, const std::string& argv0) {
     if (!colors) throw RenderError(file + ": error: missing [colors] table");
     Theme t;
     t.name = root["name"].value_or(nameOrPath);
-    t.fontPath = findFont(root["font"].value_or(std::string("DejaVuSans.ttf")), dir, argv0);
+    t.fontPath = findFont(root["font"].value_or(std::string("DejaVuSans.ttf")), dir);
     const auto c = [&](const char* key) { return parseColor(file, *colors, key); };
     t.background = c("background"), t.grid = c("grid"), t.gridMajor = c("grid_major"), t.text = c("text");
     t.mutedText = c("muted_text"), t.staticBody = c("static_body"), t.outline = c("outline");

@@ -21,6 +21,6 @@ struct Theme {
 
 // "light" or "dark" (built in, from assets/ at build time), or a path to a theme file.
 // Throws RenderError naming the file and key on a bad theme, or a font that cannot be found.
-Theme loadTheme(const std::string& nameOrPath, const std::string& argv0);
+Theme loadTheme(const std::string& nameOrPath);
 
 }  // namespace impulse
