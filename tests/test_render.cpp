@@ -955,3 +955,43 @@ TEST_CASE("--video writes an H.264 file with one video frame per PNG frame (when
     REQUIRE(got);
     CHECK(std::string(line).rfind("h264,160,90,6", 0) == 0);
 }
+
+TEST_CASE("at impact: the contact point, n and p are drawn where the collision record says, and only when asked") {
+    // 7.1 just after its impact at t = 0 (the impact vectors stay on screen for a while): the
+    // contact point is (cos 30, sin 30); n = (cos 30, sin 30), p = (-sin 30, cos 30). With a fixed
+    // camera window, a world point maps to a pixel through frameMotion's camera; on screen y is
+    // down, so n appears as (cos 30, -sin 30) and p as (-sin 30, -cos 30). The n and p arrows are
+    // 52 px long at 720 lines: their pixels 12 to 40 px from the contact have the theme's colours.
+    const Lesson lesson = loadLesson(lessonPath("7.1-oblique-balls.toml"));
+    const Palette& pal = lightPalette();
+    const double c30 = std::cos(M_PI / 6), s30 = 0.5;
+    for (bool shown : {true, false}) {
+        CAPTURE(shown);
+        RenderSettings s = smallSettings(lesson, 1280, 720, 30, std::nullopt, std::nullopt);
+        s.camera = std::array<double, 4>{-3.0, -2.0, 4.0, 3.0};
+        s.overlays.normal = s.overlays.contact = shown;
+        RenderJob job = jobIn(temp().fresh(shown ? "impact-on" : "impact-off"));
+        job.still = "0.01";
+        const RenderSummary r = render(lesson, s, job);
+        const Image img = loadPng(r.files.at(0));
+        const Scene sc = sceneFor(lesson, s, std::vector<double>{0.01});
+        const Vec2 contact = sc.camera.toPixel(Vec2(c30, s30));
+        const Vec2 nScreen(c30, -s30), pScreen(-s30, -c30);
+        int normalHits = 0, tangentHits = 0;
+        for (double d = 12; d <= 40; d += 4) {
+            if (nearestInNeighbourhood(img, contact + d * nScreen, pal["normal"]) <= 60) ++normalHits;
+            if (nearestInNeighbourhood(img, contact + d * pScreen, pal["tangent"]) <= 60) ++tangentHits;
+        }
+        // The contact dot (4 px, on a 5.5 px plate of background) covers the contact pixel exactly.
+        const bool contactDot = distance(img.at(contact), pal["contact"]) <= 12;
+        if (shown) {
+            CHECK(normalHits == 8);
+            CHECK(tangentHits == 8);
+            CHECK(contactDot);
+        } else {
+            CHECK(normalHits == 0);
+            CHECK(tangentHits == 0);
+            CHECK_FALSE(contactDot);
+        }
+    }
+}
