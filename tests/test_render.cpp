@@ -995,3 +995,37 @@ TEST_CASE("at impact: the contact point, n and p are drawn where the collision r
         }
     }
 }
+
+TEST_CASE("at impact: the equal and opposite impulses are drawn along the line of action, both ways") {
+    // Same 7.1 frame with only the impulse overlay, against the frame with none: the arrows j n and
+    // -j n start at the contact and run along n in both directions, 0.16 of the height long for the
+    // largest impulse of the lesson (7.1 has one): 115 px at 720 lines. Between 60 and 100 px from
+    // the contact, on both sides, the frame must be darker than without them (the arrows are the
+    // theme's dark impulse colour at 60% opacity); perpendicular to n nothing changes.
+    const Lesson lesson = loadLesson(lessonPath("7.1-oblique-balls.toml"));
+    const double c30 = std::cos(M_PI / 6), s30 = 0.5;
+    std::array<Image, 2> img;
+    Vec2 contact;
+    for (int shown = 0; shown < 2; ++shown) {
+        RenderSettings s = smallSettings(lesson, 1280, 720, 30, std::nullopt, std::nullopt);
+        s.camera = std::array<double, 4>{-3.0, -2.0, 4.0, 3.0};
+        s.overlays.impulse = shown == 1;
+        RenderJob job = jobIn(temp().fresh(shown ? "impulse-on" : "impulse-off"));
+        job.still = "0.01";
+        img[shown] = loadPng(render(lesson, s, job).files.at(0));
+        contact = sceneFor(lesson, s, std::vector<double>{0.01}).camera.toPixel(Vec2(c30, s30));
+    }
+    auto brightness = [](const Rgb& c) { return int(c.r) + int(c.g) + int(c.b); };
+    const Vec2 nScreen(c30, -s30), pScreen(-s30, -c30);
+    for (double side : {1.0, -1.0})
+        for (double d = 60; d <= 100; d += 10) {
+            CAPTURE(side);
+            CAPTURE(d);
+            const Vec2 q = contact + side * d * nScreen;
+            CHECK(brightness(img[1].at(q)) < brightness(img[0].at(q)) - 60);
+        }
+    for (double d = 30; d <= 60; d += 10) {
+        const Vec2 q = contact + d * pScreen;
+        CHECK(img[1].at(q).r == img[0].at(q).r);
+    }
+}
