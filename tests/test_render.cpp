@@ -1029,3 +1029,27 @@ TEST_CASE("at impact: the equal and opposite impulses are drawn along the line o
         CHECK(img[1].at(q).r == img[0].at(q).r);
     }
 }
+
+TEST_CASE("a spinning body gets its curved spin arrow above it, a still one none") {
+    // 7.2 before the impact (t = -0.05): box 2 spins at 5 rad/s, box 1 not at all. The arc is
+    // centred on the body, 12 px (at 720 lines) outside its bounding circle (half-diagonal
+    // sqrt 2 m), and its sweep is centred straight above it.
+    const Lesson lesson = loadLesson(lessonPath("7.2-spinning-boxes.toml"));
+    const Palette& pal = lightPalette();
+    RenderSettings s = smallSettings(lesson, 1280, 720, 30, std::nullopt, std::nullopt);
+    s.camera = std::array<double, 4>{-3.0, -2.5, 5.0, 3.0};
+    s.overlays.spin = true;
+    RenderJob job = jobIn(temp().fresh("spin"));
+    job.still = "-0.05";
+    const Image img = loadPng(render(lesson, s, job).files.at(0));
+    const Scene sc = sceneFor(lesson, s, std::vector<double>{-0.05});
+    const auto state = stateAt(sc.result, -0.05);
+    for (int i = 0; i < 2; ++i) {
+        CAPTURE(i);
+        const Vec2 centre = sc.camera.toPixel(state[i].position);
+        const double radius = sc.camera.toPixels(std::sqrt(2.0)) + 12;
+        const int d = nearestInNeighbourhood(img, centre - Vec2(0, radius), pal["spin"]);
+        if (i == 1) CHECK(d <= 60);  // box 2 spins
+        else CHECK(d > 60);          // box 1 does not
+    }
+}
