@@ -167,3 +167,18 @@ TEST_CASE("a tie between simultaneous contacts sharing a body is flagged as orde
     REQUIRE(one.collisions.size() == 1);
     CHECK_FALSE(one.collisions[0].orderDependent);
 }
+
+TEST_CASE("a slow collision in a fast scene is still a collision") {
+    // Two touching equal balls, a creeping into b at 1e-7 m/s, while a third body flies at
+    // 1000 m/s far away. Equal masses, e = 1: a stops and b leaves at 1e-7 m/s. Round-off is
+    // judged against the pair's own speeds, not the fastest body's.
+    const std::vector<Body> bodies = {makeDynamicBody(Circle{0.5}, 1, Vec2(0, 0), 0, Vec2(1e-7, 0), 0),
+                                      makeDynamicBody(Circle{0.5}, 1, Vec2(1, 0), 0, Vec2::Zero(), 0),
+                                      makeDynamicBody(Circle{0.5}, 1, Vec2(0, 100), 0, Vec2(1000, 0), 0)};
+    WorldSettings ws;
+    const SimulationResult r = simulate(bodies, ws);
+    REQUIRE(r.collisions.size() == 1);
+    CHECK(r.collisions[0].time == 0.0);
+    CHECK(std::abs(r.collisions[0].after[0].velocity.x()) < 1e-20);
+    CHECK(r.collisions[0].after[1].velocity.x() == doctest::Approx(1e-7).epsilon(1e-9));
+}

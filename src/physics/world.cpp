@@ -139,6 +139,16 @@ private:
 
     bool pairMatters(int i, int j) const { return !(bodies_[i].isStatic && bodies_[j].isStatic); }
 
+    // Approach slower than this (m/s) is round-off, not a collision: 1e-9 of the pair's own speeds
+    // (so a slow pair in a fast scene still collides), and never below 1e-9 of sqrt(g L).
+    double pairVelocityTolerance(int i, int j) const {
+        auto speed = [&](const Body& b) {
+            return b.isStatic ? 0.0 : b.velocity.norm() + std::abs(b.angularVelocity) * boundingRadius(b.shape);
+        };
+        const double floor = result_.models.gravity ? std::sqrt(settings_.gravity.norm() * result_.sceneSize) : 0.0;
+        return 1e-9 * std::max({speed(bodies_[i]), speed(bodies_[j]), floor});
+    }
+
     // Phase: the earliest of every pair's time of impact and every resting body's leaving time.
     double nextEventTime(double t, double end) {
         double best = kInf;
@@ -266,7 +276,7 @@ private:
         for (int iter = 0;; ++iter) {
             if (iter > limit) return stall(t, "simultaneous collisions did not finish");
             int bi = -1, bj = -1;
-            double bestSpeed = result_.velocityTolerance;
+            double bestSpeed = 0;
             Manifold best;
             std::vector<std::array<double, 3>> approaching;  // (i, j, speed)
             for (int i = 0; i < n; ++i)
@@ -275,7 +285,8 @@ private:
                     const Manifold m = collide(bodies_[i], bodies_[j], toi_.tolerance);
                     if (m.pointCount == 0 || m.separation > toi_.tolerance) continue;
                     const double speed = approachSpeed(i, j, m);
-                    if (speed > result_.velocityTolerance) approaching.push_back({double(i), double(j), speed});
+                    if (!(speed > pairVelocityTolerance(i, j))) continue;
+                    approaching.push_back({double(i), double(j), speed});
                     if (speed > bestSpeed) bestSpeed = speed, bi = i, bj = j, best = m;
                 }
             if (bi < 0) return;
