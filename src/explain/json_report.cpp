@@ -75,13 +75,10 @@ nlohmann::ordered_json jsonReport(const Lesson& lesson, const SimulationResult& 
     out["end_time"] = r.endTime;
     json cs = json::array();
     for (const CollisionRecord& c : r.collisions) {
-        Vec2 point = c.points[0].point;
-        if (c.pointCount == 2 && c.impulse != 0)  // the centre of pressure of the two impulses
-            point = (c.points[0].j * c.points[0].point + c.points[1].j * c.points[1].point) / c.impulse;
         json j;
         j["time"] = c.time;
         j["bodies"] = {lesson.names[c.body1], lesson.names[c.body2]};
-        j["point"] = pair(point);
+        j["point"] = pair(c.impulseCentre);
         j["normal"] = pair(c.normal);
         j["tangent"] = pair(c.tangent);
         j["impulse"] = c.impulse;

@@ -69,6 +69,9 @@ void measureAfter(CollisionRecord& rec, const Body& b1, const Body& b2) {
     }
     rec.impulse = 0;
     for (int k = 0; k < rec.pointCount; ++k) rec.impulse += rec.points[k].j;
+    rec.impulseCentre = rec.points[0].point;
+    if (rec.pointCount == 2 && rec.impulse != 0)
+        rec.impulseCentre = (rec.points[0].j * rec.points[0].point + rec.points[1].j * rec.points[1].point) / rec.impulse;
 }
 
 }  // namespace

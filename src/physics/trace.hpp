@@ -98,6 +98,8 @@ struct CollisionRecord {
     std::optional<FrictionTrace> friction;
     std::optional<LocalFrameSolution> localFrame;  // two frictionless balls
     double impulse = 0;              // total normal impulse on body 1 along n (sum of points)
+    Vec2 impulseCentre = Vec2::Zero();  // where the total impulse acts: the contact point, or for
+                                        // two points their impulse-weighted centre
     std::array<BodyState, 2> before{}, after{};
     ConservationAudit audit;
 };

@@ -195,9 +195,7 @@ void FramePainter::impactOverlays(Canvas& c, double t) const {
             }
         }
         if (t < rec.time || t >= until) continue;
-        Vec2 point = rec.points[0].point;
-        if (rec.pointCount == 2 && rec.impulse != 0)
-            point = (rec.points[0].j * rec.points[0].point + rec.points[1].j * rec.points[1].point) / rec.impulse;
+        const Vec2 point = rec.impulseCentre;
         const Vec2 p = camera_.toPixel(point);
         const double axis = px(52);
         const double labelSize = px(theme_.labelSize);
