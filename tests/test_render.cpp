@@ -6,6 +6,8 @@
 // except the arrow test, which switches on the velocity overlay alone.
 #include <doctest/doctest.h>
 
+#include "run_process.hpp"
+
 #include <stb/stb_image.h>
 
 #include <fcntl.h>
@@ -306,50 +308,15 @@ std::string renderError(const Lesson& lesson, const RenderSettings& s, const Ren
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // ---------------------------------------------------------------------------------------------
-// The command line in a child process (fork/exec), with exit code, stdout and stderr.
-struct Run {
-    int code = -1;
-    bool signalled = false;
-    std::string out, err;
-};
+// The command line in a child process, with exit code, stdout and stderr (run_process.hpp).
+using Run = impulse_tests::RunResult;
 
 Run runImpulse(const std::vector<std::string>& args, double timeoutSeconds = 30) {
-    const std::string base = temp().fresh("cli");
-    const std::string outFile = base + ".out", errFile = base + ".err";
-    std::vector<std::string> store = {kExe};
-    store.insert(store.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& s : store) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    const pid_t pid = fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-        const int in = open("/dev/null", O_RDONLY);
-        const int out = open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        const int err = open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (in < 0 || out < 0 || err < 0) _exit(126);
-        dup2(in, STDIN_FILENO), dup2(out, STDOUT_FILENO), dup2(err, STDERR_FILENO);
-        execv(kExe.c_str(), argv.data());
-        _exit(127);
-    }
-    Run r;
-    int status = 0;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
-    for (;;) {
-        const pid_t done = waitpid(pid, &status, WNOHANG);
-        if (done == pid) break;
-        if (std::chrono::steady_clock::now() > deadline) {
-            kill(pid, SIGKILL);
-            waitpid(pid, &status, 0);
-            FAIL("impulse timed out after " << timeoutSeconds << " s");
-            break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
-    else if (WIFSIGNALED(status)) r.signalled = true, r.code = 128 + WTERMSIG(status);
-    r.out = readBytes(outFile);
-    r.err = readBytes(errFile);
+    impulse_tests::RunOptions opt;
+    opt.lessonsDir = std::string(IMPULSE_LESSONS_DIR);
+    opt.timeoutSeconds = timeoutSeconds;
+    const Run r = impulse_tests::runProcess(kExe, args, opt);
+    if (r.timedOut) FAIL("impulse timed out after " << timeoutSeconds << " s");
     return r;
 }
 

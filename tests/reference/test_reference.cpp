@@ -9,6 +9,7 @@
 
 #include "lesson/lesson.hpp"
 #include "reference/box2d_reference.hpp"
+#include "run_process.hpp"
 
 using namespace impulse;
 using reference::Box2DScene;
@@ -339,15 +340,13 @@ TEST_CASE("Newton's cradle with small gaps: the last ball leaves with the first 
 }
 
 TEST_CASE("impulse compare prints both engines' answers side by side") {
-    const std::string cmd = std::string(IMPULSE_EXE) + " compare " + kDir + "/7.1-oblique-balls.toml --hz 120 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    REQUIRE(p);
-    std::string out;
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    const int status = pclose(p);
+    impulse_tests::RunOptions opt;
+    opt.lessonsDir = kDir;
+    const auto run = impulse_tests::runProcess(IMPULSE_EXE, {"compare", kDir + "/7.1-oblique-balls.toml", "--hz", "120"}, opt);
+    const std::string& out = run.out;
     CAPTURE(out);
-    CHECK(status == 0);
+    CAPTURE(run.err);
+    CHECK(run.code == 0);
     CHECK(out.find("Box2D 2.4 at 120 Hz") != std::string::npos);
     CHECK(out.find("ball 1 vx after (m/s)           4.37500    4.37500") != std::string::npos);
     CHECK(out.find("ball 2 vy after (m/s)           3.24760    3.24760") != std::string::npos);
