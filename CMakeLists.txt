@@ -69,18 +69,21 @@ set(IMPULSE_EMBEDDED_ASSETS
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/theme-light.toml
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/theme-dark.toml)
 set(IMPULSE_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_custom_command(
-  OUTPUT ${IMPULSE_GENERATED}/embedded_shaders.hpp
-  COMMAND ${CMAKE_COMMAND} "-DFILES=$<JOIN:${IMPULSE_EMBEDDED_FILES},::>" -DOUT=${IMPULSE_GENERATED}/embedded_shaders.hpp
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
-  DEPENDS ${IMPULSE_EMBEDDED_FILES} cmake/embed_text.cmake
-  COMMENT "Embedding shaders")
-add_custom_command(
-  OUTPUT ${IMPULSE_GENERATED}/embedded_assets.hpp
-  COMMAND ${CMAKE_COMMAND} "-DFILES=$<JOIN:${IMPULSE_EMBEDDED_ASSETS},::>" -DOUT=${IMPULSE_GENERATED}/embedded_assets.hpp
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
-  DEPENDS ${IMPULSE_EMBEDDED_ASSETS} cmake/embed_text.cmake
-  COMMENT "Embedding themes")
+# Generates IMPULSE_GENERATED/HEADER holding each of FILES as a string (cmake/embed_text.cmake).
+# The header is rewritten only when its text changes (so nothing recompiles for nothing); a
+# stamp records that the step ran, so it does not run again until a file changes.
+function(impulse_embed HEADER WHAT)
+  add_custom_command(
+    OUTPUT ${IMPULSE_GENERATED}/${HEADER}.stamp
+    BYPRODUCTS ${IMPULSE_GENERATED}/${HEADER}
+    COMMAND ${CMAKE_COMMAND} "-DFILES=$<JOIN:${ARGN},::>" -DOUT=${IMPULSE_GENERATED}/${HEADER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+    COMMAND ${CMAKE_COMMAND} -E touch ${IMPULSE_GENERATED}/${HEADER}.stamp
+    DEPENDS ${ARGN} cmake/embed_text.cmake
+    COMMENT "Embedding ${WHAT}")
+endfunction()
+impulse_embed(embedded_shaders.hpp shaders ${IMPULSE_EMBEDDED_FILES})
+impulse_embed(embedded_assets.hpp themes ${IMPULSE_EMBEDDED_ASSETS})
 add_library(impulse_render STATIC
   src/render/offscreen_context.cpp
   src/render/font_atlas.cpp
@@ -93,8 +96,8 @@ add_library(impulse_render STATIC
   src/render/png_writer.cpp
   src/render/video_pipe.cpp
   src/render/render_job.cpp
-  ${IMPULSE_GENERATED}/embedded_shaders.hpp
-  ${IMPULSE_GENERATED}/embedded_assets.hpp)
+  ${IMPULSE_GENERATED}/embedded_shaders.hpp.stamp
+  ${IMPULSE_GENERATED}/embedded_assets.hpp.stamp)
 target_include_directories(impulse_render PRIVATE ${IMPULSE_GENERATED})
 target_link_libraries(impulse_render PUBLIC impulse_lesson PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG
                       Threads::Threads)
