@@ -33,7 +33,6 @@ struct Box2DScene::World {
     b2World world;
     std::vector<b2Body*> bodies;
     ImpulseListener listener;
-    int contactSteps = 0;
 };
 
 Box2DScene::Box2DScene(const Lesson& lesson, const Box2DSettings& s) : settings_(s) {
@@ -81,11 +80,8 @@ void Box2DScene::step() {
     world_->listener.sawImpulse = false;
     world_->listener.pairs.clear();
     world_->world.Step(float(1.0 / settings_.hz), settings_.velocityIterations, settings_.positionIterations);
-    if (world_->listener.sawImpulse) ++world_->contactSteps;
     ++steps_;
 }
-
-int Box2DScene::contactSteps() const { return world_->contactSteps; }
 
 bool Box2DScene::runToFirstCollision(int i, int j, int maxSteps) {
     const std::pair<int, int> wanted{std::min(i, j), std::max(i, j)};

@@ -48,8 +48,6 @@ public:
     // collision solved in a step happened, for Box2D, at that step's start.
     double lastStepStart() const { return (steps_ - 1) / settings_.hz; }
     std::vector<BodySnapshot> bodies() const;
-    // Steps taken so far in which some contact carried a normal impulse (a collision was solved).
-    int contactSteps() const;
     // Steps until the first step whose solver applied an impulse (at most maxSteps); returns
     // whether one happened. The bodies are then just after that step.
     bool runToFirstCollision(int maxSteps);
