@@ -18,9 +18,10 @@ BoxGeometry boxGeometry(const Body& body) {
     const std::array<Vec2, 4> local = std::get<Box>(body.shape).corners();
     const std::array<Vec2, 4> localNormal = {Vec2(0, -1), Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0)};
     BoxGeometry g;
+    const Rotation q(body.angle);
     for (int k = 0; k < 4; ++k) {
-        g.vertex[k] = body.toWorld(local[k]);
-        g.normal[k] = rotate(localNormal[k], body.angle);
+        g.vertex[k] = body.position + q.apply(local[k]);
+        g.normal[k] = q.apply(localNormal[k]);
     }
     g.centre = body.position;
     return g;
@@ -148,7 +149,8 @@ Manifold collideBoxes(const Body& a, const Body& b, double tolerance) {
 Manifold collideCircleBox(const Body& c, const Body& b) {
     const double r = std::get<Circle>(c.shape).radius;
     const Vec2 h = std::get<Box>(b.shape).halfExtents();
-    const Vec2 local = rotate(c.position - b.position, -b.angle);  // circle centre in the box frame
+    const Rotation turn(b.angle);
+    const Vec2 local = turn.applyInverse(c.position - b.position);  // circle centre in the box frame
     const Vec2 q = local.cwiseMax(-h).cwiseMin(h);                  // closest point of the box
     Manifold m;
     m.pointCount = 1;
@@ -177,8 +179,8 @@ Manifold collideCircleBox(const Body& c, const Body& b) {
         }
         p.feature = ContactFeature::CircleOnFace;
     }
-    m.normal = rotate(nLocal, b.angle);
-    const Vec2 surfaceWorld = b.toWorld(surface);
+    m.normal = turn.apply(nLocal);
+    const Vec2 surfaceWorld = b.position + turn.apply(surface);
     p.point = surfaceWorld + 0.5 * m.separation * m.normal;
     p.separation = m.separation;
     return m;

@@ -7,6 +7,8 @@
 //    body 2 receives -j n, so j < 0 for approaching bodies (the lecture's sign convention).
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 namespace impulse {
@@ -26,5 +28,14 @@ inline Vec2 rotate(const Vec2& v, double angle) {
     const double c = std::cos(angle), s = std::sin(angle);
     return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
 }
+
+// A rotation whose cosine and sine are computed once, for code that turns many vectors by one
+// angle. apply() gives the same bits as rotate(v, angle), applyInverse() as rotate(v, -angle).
+struct Rotation {
+    double c = 1, s = 0;
+    explicit Rotation(double angle) : c(std::cos(angle)), s(std::sin(angle)) {}
+    Vec2 apply(const Vec2& v) const { return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y()); }
+    Vec2 applyInverse(const Vec2& v) const { return Vec2(c * v.x() + s * v.y(), -s * v.x() + c * v.y()); }
+};
 
 }  // namespace impulse
