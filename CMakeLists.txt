@@ -34,9 +34,16 @@ add_library(impulse_physics STATIC
   src/physics/corner_roll.cpp
   src/physics/pivot_contact.cpp
   src/physics/resting_contact.cpp
-  src/physics/world.cpp)
+  src/physics/world.cpp
+  src/physics/broad_phase.cpp
+  src/physics/contact_solver.cpp
+  src/physics/stepped_world.cpp)
 target_include_directories(impulse_physics PUBLIC src)
 target_link_libraries(impulse_physics PUBLIC Eigen3::Eigen)
+
+# scenes: the benchmark's scenes, built in code and shared by the benchmark and the tests.
+add_library(impulse_scenes STATIC src/scenes/bench_scenes.cpp)
+target_link_libraries(impulse_scenes PUBLIC impulse_physics)
 
 # lesson: lesson files (TOML) to a physics scene, with errors that name file, line and key.
 add_library(impulse_lesson STATIC

@@ -36,6 +36,7 @@ enum class StopReason {
     NoMoreCollisions, // nothing will ever collide again
     Stalled,          // a contact kept recurring at one instant (see `problem`)
     TooManyEvents,    // more than maxEvents events
+    NonFinite,        // the time-stepped solver produced a NaN or infinity (see `problem`)
 };
 
 struct SimulationResult {

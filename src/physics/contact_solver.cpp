@@ -1,0 +1,175 @@
+#include "contact_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace impulse {
+
+Softness makeSoft(double hertz, double zeta, double h) {
+    if (hertz == 0) return Softness{0, 1, 0};
+    const double omega = 2 * M_PI * hertz;
+    const double a1 = 2 * zeta + h * omega;
+    const double a2 = h * omega * a1;
+    const double a3 = 1 / (1 + a2);
+    return Softness{omega / a1, a2 * a3, a3};
+}
+
+namespace {
+
+// The tangent t = n rotated -90 degrees, so (n, t) is right-handed as in Box2D.
+Vec2 tangentOf(const Vec2& n) { return Vec2(n.y(), -n.x()); }
+
+// Relative velocity of B's material point over A's at the contact.
+Vec2 relativeVelocity(const SolverBody& A, const SolverBody& B, const ContactPointConstraint& cp) {
+    return (B.v + cross(B.w, cp.rB)) - (A.v + cross(A.w, cp.rA));
+}
+
+// Impulse P on B and -P on A, at the arms of the point.
+void applyImpulse(SolverBody& A, SolverBody& B, const ContactPointConstraint& cp, const Vec2& P, bool rotation) {
+    A.v -= A.invMass * P;
+    B.v += B.invMass * P;
+    if (rotation) {
+        A.w -= A.invI * cross(cp.rA, P);
+        B.w += B.invI * cross(cp.rB, P);
+    }
+}
+
+double effectiveMass(const SolverBody& A, const SolverBody& B, const ContactPointConstraint& cp, const Vec2& dir,
+                     bool rotation) {
+    double k = A.invMass + B.invMass;
+    if (rotation) {
+        const double ra = cross(cp.rA, dir), rb = cross(cp.rB, dir);
+        k += A.invI * ra * ra + B.invI * rb * rb;
+    }
+    return k > 0 ? 1 / k : 0;
+}
+
+}  // namespace
+
+void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector<SolverBody>& bodies,
+                     bool rotation, bool warmStart) {
+    for (ContactConstraint& c : contacts) {
+        const SolverBody& A = bodies[c.a];
+        const SolverBody& B = bodies[c.b];
+        const Vec2 t = tangentOf(c.normal);
+        for (int i = 0; i < c.pointCount; ++i) {
+            ContactPointConstraint& cp = c.points[i];
+            cp.normalMass = effectiveMass(A, B, cp, c.normal, rotation);
+            cp.tangentMass = effectiveMass(A, B, cp, t, rotation);
+            cp.maxNormalImpulse = 0;
+            // Saved before gravity acts in this step, so the bounce does not gain the speed
+            // gravity adds during the step (the cause of Box2D 2.4's growing bounces).
+            cp.relativeVelocity = relativeVelocity(A, B, cp).dot(c.normal);
+            if (!warmStart) cp.normalImpulse = cp.tangentImpulse = 0;
+        }
+    }
+}
+
+void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
+                       bool rotation) {
+    for (const ContactConstraint& c : contacts) {
+        SolverBody& A = bodies[c.a];
+        SolverBody& B = bodies[c.b];
+        const Vec2 t = tangentOf(c.normal);
+        for (int i = 0; i < c.pointCount; ++i) {
+            const ContactPointConstraint& cp = c.points[i];
+            if (cp.normalImpulse == 0 && cp.tangentImpulse == 0) continue;
+            applyImpulse(A, B, cp, cp.normalImpulse * c.normal + cp.tangentImpulse * t, rotation);
+            A.pushed = B.pushed = true;
+        }
+    }
+}
+
+void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
+                   const ContactSolveSettings& s, bool useBias) {
+    // The innermost loop of the stepped solver, written out in scalars: the two bodies' velocities
+    // live in locals for the whole contact and are written back once.
+    for (ContactConstraint& c : contacts) {
+        SolverBody& A = bodies[c.a];
+        SolverBody& B = bodies[c.b];
+        const double mA = A.invMass, iA = s.rotation ? A.invI : 0.0;
+        const double mB = B.invMass, iB = s.rotation ? B.invI : 0.0;
+        double vAx = A.v.x(), vAy = A.v.y(), wA = A.w;
+        double vBx = B.v.x(), vBy = B.v.y(), wB = B.w;
+        const double nx = c.normal.x(), ny = c.normal.y();
+        // Displacement of the centres since the start of the step, along n.
+        const double dCentres = (B.dp.x() - A.dp.x()) * nx + (B.dp.y() - A.dp.y()) * ny;
+        bool pushed = false;
+        for (int i = 0; i < c.pointCount; ++i) {
+            ContactPointConstraint& cp = c.points[i];
+            const double rAx = cp.rA.x(), rAy = cp.rA.y(), rBx = cp.rB.x(), rBy = cp.rB.y();
+            // Separation now: the start-of-step separation plus how far the two material points
+            // moved apart along n since (the centres' displacement plus the turn of the arms).
+            const double shiftAx = (A.cosDq - 1) * rAx - A.sinDq * rAy, shiftAy = A.sinDq * rAx + (A.cosDq - 1) * rAy;
+            const double shiftBx = (B.cosDq - 1) * rBx - B.sinDq * rBy, shiftBy = B.sinDq * rBx + (B.cosDq - 1) * rBy;
+            const double sep = cp.baseSeparation + dCentres + (shiftBx - shiftAx) * nx + (shiftBy - shiftAy) * ny;
+
+            double bias = 0, massScale = 1, impulseScale = 0;
+            if (sep > 0) {
+                bias = sep * s.invH;  // speculative: the gap may close within this sub-step, not more
+            } else if (useBias) {
+                bias = std::max(c.softness.biasRate * std::min(0.0, sep + s.linearSlop), -s.pushoutSpeed);
+                massScale = c.softness.massScale;
+                impulseScale = c.softness.impulseScale;
+            }
+            // Normal velocity of B's material point relative to A's: (vB + wB x rB - vA - wA x rA) . n
+            const double dvx = (vBx - wB * rBy) - (vAx - wA * rAy), dvy = (vBy + wB * rBx) - (vAy + wA * rAx);
+            const double vn = dvx * nx + dvy * ny;
+            const double newImpulse =
+                std::max(cp.normalImpulse - cp.normalMass * massScale * (vn + bias) - impulseScale * cp.normalImpulse, 0.0);
+            const double impulse = newImpulse - cp.normalImpulse;
+            cp.normalImpulse = newImpulse;
+            cp.maxNormalImpulse = std::max(cp.maxNormalImpulse, impulse);
+            if (impulse == 0) continue;
+            const double Px = impulse * nx, Py = impulse * ny;
+            vAx -= mA * Px, vAy -= mA * Py, wA -= iA * (rAx * Py - rAy * Px);
+            vBx += mB * Px, vBy += mB * Py, wB += iB * (rBx * Py - rBy * Px);
+            pushed = true;
+        }
+        if (s.friction && c.friction != 0) {
+            // Coulomb friction, clamped to the cone mu lambda of each point's normal impulse.
+            const double tx = ny, ty = -nx;
+            for (int i = 0; i < c.pointCount; ++i) {
+                ContactPointConstraint& cp = c.points[i];
+                const double rAx = cp.rA.x(), rAy = cp.rA.y(), rBx = cp.rB.x(), rBy = cp.rB.y();
+                const double dvx = (vBx - wB * rBy) - (vAx - wA * rAy), dvy = (vBy + wB * rBx) - (vAy + wA * rAx);
+                const double vt = dvx * tx + dvy * ty;
+                const double limit = c.friction * cp.normalImpulse;
+                const double newImpulse = std::clamp(cp.tangentImpulse - cp.tangentMass * vt, -limit, limit);
+                const double impulse = newImpulse - cp.tangentImpulse;
+                cp.tangentImpulse = newImpulse;
+                if (impulse == 0) continue;
+                const double Px = impulse * tx, Py = impulse * ty;
+                vAx -= mA * Px, vAy -= mA * Py, wA -= iA * (rAx * Py - rAy * Px);
+                vBx += mB * Px, vBy += mB * Py, wB += iB * (rBx * Py - rBy * Px);
+                pushed = true;
+            }
+        }
+        A.v = Vec2(vAx, vAy), A.w = wA;
+        B.v = Vec2(vBx, vBy), B.w = wB;
+        if (pushed) A.pushed = B.pushed = true;
+    }
+}
+
+void applyRestitution(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
+                      double threshold, bool rotation) {
+    for (ContactConstraint& c : contacts) {
+        if (c.restitution == 0) continue;
+        SolverBody& A = bodies[c.a];
+        SolverBody& B = bodies[c.b];
+        for (int i = 0; i < c.pointCount; ++i) {
+            ContactPointConstraint& cp = c.points[i];
+            // Only points that were approaching and actually pushed this step bounce.
+            if (cp.relativeVelocity > -threshold || cp.maxNormalImpulse == 0) continue;
+            const double vn = relativeVelocity(A, B, cp).dot(c.normal);
+            double impulse = -cp.normalMass * (vn + c.restitution * cp.relativeVelocity);
+            const double newImpulse = std::max(cp.normalImpulse + impulse, 0.0);
+            impulse = newImpulse - cp.normalImpulse;
+            cp.normalImpulse = newImpulse;
+            cp.maxNormalImpulse = std::max(cp.maxNormalImpulse, impulse);
+            applyImpulse(A, B, cp, impulse * c.normal, rotation);
+        }
+    }
+}
+
+}  // namespace impulse

@@ -1,0 +1,90 @@
+// Contact constraints of the time-stepped solver: sequential impulses on soft contacts.
+//
+// The method is Box2D v3's "soft step" (Catto, Solver2D, 2024: the best of the eight solvers
+// compared there): per step, the contacts are prepared once; then per sub-step, velocities are
+// integrated, the contacts are solved with a soft (spring-damper) position bias, positions are
+// integrated, and the contacts are solved again without the bias ("relax"), which removes the
+// velocity the bias added so that pushing an overlap out injects no energy. Restitution is
+// applied once at the end of the step, from the normal velocity saved before it.
+//
+// Sign convention (as in Box2D): the normal n points from body A to body B, lambda >= 0 is the
+// normal impulse magnitude, A receives -lambda n and B receives +lambda n. In the lecture's
+// notation (body 1 = A, body 2 = B) the impulse on body 1 is j n with j = -lambda.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "vec.hpp"
+
+namespace impulse {
+
+// The soft constraint of a damped spring of frequency `hertz` and damping ratio zeta, solved
+// implicitly over a sub-step h (Catto, "Soft constraints", GDC 2011):
+//   omega = 2 pi hertz,  a1 = 2 zeta + h omega,  a2 = h omega a1,  a3 = 1 / (1 + a2),
+//   biasRate = omega / a1,  massScale = a2 a3,  impulseScale = a3.
+// hertz = 0 gives a rigid constraint.
+struct Softness {
+    double biasRate = 0;      // 1/s: position error to velocity
+    double massScale = 1;     // share of the rigid impulse applied
+    double impulseScale = 0;  // share of the accumulated impulse given back (the spring's softness)
+};
+Softness makeSoft(double hertz, double zeta, double h);
+
+// What the contact solver needs of a body during a step.
+struct SolverBody {
+    Vec2 v = Vec2::Zero();   // m/s
+    double w = 0;            // rad/s
+    Vec2 dp = Vec2::Zero();  // m, displacement since the start of the step
+    double dq = 0;           // rad, rotation since the start of the step
+    double cosDq = 1, sinDq = 0;
+    double invMass = 0, invI = 0;
+    bool pushed = false;     // took a contact impulse in this sub-step
+};
+
+struct ContactPointConstraint {
+    Vec2 rA = Vec2::Zero(), rB = Vec2::Zero();  // arms from each centre (fixed during the step)
+    double baseSeparation = 0;   // m, separation at the start of the step
+    double normalMass = 0;       // 1 / (invMassA + invMassB + (rA x n)^2 invIA + (rB x n)^2 invIB)
+    double tangentMass = 0;      // the same along the tangent
+    double normalImpulse = 0;    // accumulated lambda (N s, >= 0)
+    double tangentImpulse = 0;   // accumulated friction impulse (N s)
+    double maxNormalImpulse = 0; // largest single normal impulse this step (did it ever push?)
+    double relativeVelocity = 0; // m/s, normal velocity before the step
+    Vec2 localAnchorA = Vec2::Zero();  // in A's frame, to match the point next step (warm start)
+};
+
+struct ContactConstraint {
+    int a = 0, b = 0;            // body indices, a < b
+    Vec2 normal = Vec2(1, 0);    // from A to B
+    double friction = 0;         // Coulomb mu (0: the friction rows are never touched)
+    double restitution = 0;      // e
+    int pointCount = 0;
+    std::array<ContactPointConstraint, 2> points{};
+    Softness softness;
+};
+
+struct ContactSolveSettings {
+    double invH = 0;            // 1 / sub-step
+    double pushoutSpeed = 3;    // m/s, fastest the bias pushes an overlap out
+    double linearSlop = 0.005;  // m, overlap left alone
+    bool friction = false;
+    bool rotation = true;       // spin terms (off for frictionless circles: the arm lies along n)
+};
+
+// Effective masses and saved normal velocities; impulses are kept (warm start) or zeroed.
+void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector<SolverBody>& bodies,
+                     bool rotation, bool warmStart);
+// Applies the impulses carried over from the last step.
+void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
+                       bool rotation);
+// One Gauss-Seidel pass over every point. useBias: soft position correction on (the solve) or
+// off (the relax pass). Speculative points (still apart) always allow the gap to close exactly.
+void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
+                   const ContactSolveSettings& s, bool useBias);
+// Newton's restitution law on every point that pushed this step and approached faster than
+// `threshold`: the normal velocity becomes -e times the saved one.
+void applyRestitution(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
+                      double threshold, bool rotation);
+
+}  // namespace impulse

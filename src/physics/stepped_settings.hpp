@@ -1,0 +1,66 @@
+// Settings of the time-stepped solver (the speed end of the speed/accuracy trade).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace impulse {
+
+// How positions follow velocities inside a sub-step of length h.
+enum class Integrator {
+    // v += g h, then x += v h: first order, symplectic (energy errors stay bounded), and the
+    // update the contact solver predicts positions with.
+    SymplecticEuler,
+    // x += v h + g h^2 / 2, v += g h: exact for free flight under constant gravity, so a body
+    // in the air follows the same parabola as the event-driven solver. With constant gravity,
+    // velocity Verlet and RK4 reduce to this update, so no higher-order integrator can do
+    // better in free flight. A body that took a contact impulse in the sub-step moves by the
+    // symplectic update instead, the one the contact solver predicted.
+    Ballistic,
+};
+
+// How contacts are found before they happen, so fast bodies never pass through each other.
+enum class Continuous {
+    // Contacts only once the shapes overlap (Box2D 2.4 without its bullet flag): fast bodies
+    // tunnel, and impacts are caught up to one step late with a tilted normal.
+    Off,
+    // Speculative contacts (Catto, GDC 2013): every pair that could touch within the step gets
+    // a constraint that lets the gap close but not reverse sign, with the normal and arms of
+    // the start of the step.
+    Speculative,
+    // Speculative contacts whose normal and arms are taken at the exact time of impact within
+    // the step (conservative advancement, as in the event-driven solver), so an oblique or
+    // spinning impact gets the normal the exact solver uses. The default.
+    TimeOfImpact,
+};
+
+struct SteppedSettings {
+    double rate = 60;        // steps per second (Hz)
+    int substeps = 4;        // sub-steps per step (soft step, Solver2D's best performer)
+    int iterations = 1;      // velocity iterations per sub-step, for both the biased solve and relax
+    Integrator integrator = Integrator::Ballistic;
+    bool warmStart = true;   // start each step from the previous step's impulses
+    Continuous continuous = Continuous::TimeOfImpact;
+    // Soft contact (Box2D v3's soft step): the position error is pushed out as a damped spring
+    // of this stiffness (capped at a quarter of the sub-step rate so it stays stable) and damping
+    // ratio, at most pushoutSpeed fast, so overlaps never explode out. Box2D v3 uses 30 Hz; at 60 Hz
+    // a pile 40 balls deep sinks into itself by under 2 cm instead of 7.
+    double contactHertz = 60;
+    double dampingRatio = 10;
+    double pushoutSpeed = 3;  // m/s
+    // Overlap tolerated before position correction acts, m (unset: 0.5% of the largest body).
+    std::optional<double> linearSlop;
+    // Impacts slower than this along the normal do not bounce, m/s (unset: twice the speed
+    // gravity adds in one step, 2 |g| / rate, which no step can resolve as a bounce; 0 without
+    // gravity, so elastic gases stay elastic).
+    std::optional<double> restitutionThreshold;
+    // The broad phase is skipped (all pairs tested) for at most this many bodies.
+    int allPairsBelow = 8;
+};
+
+const char* integratorName(Integrator i);
+const char* continuousName(Continuous c);
+std::optional<Integrator> integratorFromName(const std::string& name);
+std::optional<Continuous> continuousFromName(const std::string& name);
+
+}  // namespace impulse

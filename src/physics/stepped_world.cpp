@@ -1,0 +1,390 @@
+#include "stepped_world.hpp"
+
+#include <algorithm>
+#include <queue>
+#include <cmath>
+#include <sstream>
+
+#include "collide.hpp"
+#include "collision_response.hpp"
+#include "motion.hpp"
+#include "time_of_impact.hpp"
+
+namespace impulse {
+
+const char* integratorName(Integrator i) {
+    return i == Integrator::SymplecticEuler ? "symplectic-euler" : "ballistic";
+}
+
+const char* continuousName(Continuous c) {
+    switch (c) {
+        case Continuous::Off: return "off";
+        case Continuous::Speculative: return "speculative";
+        case Continuous::TimeOfImpact: return "toi";
+    }
+    return "?";
+}
+
+std::optional<Integrator> integratorFromName(const std::string& name) {
+    if (name == "symplectic-euler") return Integrator::SymplecticEuler;
+    if (name == "ballistic") return Integrator::Ballistic;
+    return std::nullopt;
+}
+
+std::optional<Continuous> continuousFromName(const std::string& name) {
+    if (name == "off") return Continuous::Off;
+    if (name == "speculative") return Continuous::Speculative;
+    if (name == "toi") return Continuous::TimeOfImpact;
+    return std::nullopt;
+}
+
+SteppedWorld::SteppedWorld(std::vector<Body> bodies, const WorldSettings& world, const SteppedSettings& settings)
+    : bodies_(std::move(bodies)), settings_(settings) {
+    models_ = modelsFor(bodies_, world);
+    gravity_ = world.gravity;
+    friction_ = world.friction;
+    restitution_ = world.restitution;
+    h_ = 1.0 / settings_.rate;
+    // The slop scales with the smallest moving body: 0.5% of its diameter (Box2D's 5 mm for
+    // its 1 m bodies), so millimetre and kilometre scenes behave alike.
+    double smallest = INFINITY;
+    for (const Body& b : bodies_) {
+        radius_.push_back(boundingRadius(b.shape));
+        isStatic_.push_back(b.isStatic);
+        if (!b.isStatic) smallest = std::min(smallest, radius_.back());
+    }
+    slop_ = settings_.linearSlop.value_or(std::isfinite(smallest) ? 0.01 * smallest : 0.005);
+    threshold_ = settings_.restitutionThreshold.value_or(2 * gravity_.norm() * h_);
+    boxes_.resize(bodies_.size());
+    solver_.resize(bodies_.size());
+}
+
+bool SteppedWorld::step() {
+    stats_ = SteppedStepStats{};
+    const int n = settings_.substeps;
+    const double hs = h_ / n;
+    ContactSolveSettings solve;
+    solve.invH = 1 / hs;
+    solve.pushoutSpeed = settings_.pushoutSpeed;
+    solve.linearSlop = slop_;
+    solve.friction = models_.friction;
+    solve.rotation = models_.rotation;
+
+    findCandidatePairs();
+    updateContacts();
+    loadSolverBodies();
+    resolveImpacts();
+    prepareContacts(contacts_, solver_, models_.rotation, settings_.warmStart);
+    for (int k = 0; k < n; ++k) {
+        for (SolverBody& b : solver_) b.pushed = false;
+        integrateVelocities(hs);
+        if (settings_.warmStart) warmStartContacts(contacts_, solver_, models_.rotation);
+        for (int i = 0; i < settings_.iterations; ++i) solveContacts(contacts_, solver_, solve, true);
+        integratePositions(hs);
+        for (int i = 0; i < settings_.iterations; ++i) solveContacts(contacts_, solver_, solve, false);
+    }
+    applyRestitution(contacts_, solver_, threshold_, models_.rotation);
+    return storeBodies();
+}
+
+// How far any point of body i can move in one step: |v| h + |w| rho h + |g| h^2 / 2.
+double SteppedWorld::reachOverStep(int i) const {
+    const Body& b = bodies_[i];
+    if (b.isStatic) return 0;
+    return (b.velocity.norm() + std::abs(b.angularVelocity) * radius_[i]) * h_ + 0.5 * gravity_.norm() * h_ * h_;
+}
+
+// Broad phase on boxes grown by each body's reach over the step (plus the speculative margin),
+// so a pair that could touch before the step ends is never missed, however fast.
+void SteppedWorld::findCandidatePairs() {
+    const double margin = settings_.continuous == Continuous::Off ? slop_ : 4 * slop_;
+    for (size_t i = 0; i < bodies_.size(); ++i) {
+        const double r = radius_[i] + reachOverStep(int(i)) + margin;
+        boxes_[i] = Aabb{bodies_[i].position - Vec2(r, r), bodies_[i].position + Vec2(r, r)};
+    }
+    findPairs(boxes_, isStatic_, settings_.allPairsBelow, pairs_);
+    stats_.candidatePairs = int(pairs_.size());
+}
+
+// Narrow phase: a contact constraint for each pair that is touching or could touch within the
+// step, with impulses carried over from the last step where the same points persist.
+void SteppedWorld::updateContacts() {
+    std::swap(previous_, contacts_);
+    contacts_.clear();
+    impactEvents_.clear();
+    impacts_.clear();
+    ToiSettings toi;
+    toi.tolerance = toiTolerance();
+    pairHasContact_.assign(pairs_.size(), 0);
+    for (size_t pair = 0; pair < pairs_.size(); ++pair) {
+        const auto [a, b] = pairs_[pair];
+        // Speculative margin: the most the pair can close in one step.
+        const double margin = settings_.continuous == Continuous::Off
+                                  ? 0.0
+                                  : reachOverStep(a) + reachOverStep(b) + 4 * slop_;
+        const Manifold m = collide(bodies_[a], bodies_[b], std::max(margin, slop_));
+        if (m.separation > margin) continue;
+        stats_.maxPenetration = std::max(stats_.maxPenetration, -m.separation);
+        // Apart: the exact time of impact says whether, and when, they meet in this step; the impact
+        // is resolved as an event (resolveImpacts). A pair that does not meet gets no speculative
+        // contact, whose straight-line prediction along the start normal would push too early and
+        // along the wrong normal.
+        if (settings_.continuous == Continuous::TimeOfImpact && m.separation > toiTolerance()) {
+            const std::optional<double> t = timeOfImpact(bodies_[a], gravityOn(a), bodies_[b], gravityOn(b), h_, toi);
+            if (t) impactEvents_.push_back({*t, a, b});
+            continue;
+        }
+        pairHasContact_[pair] = addContact(a, b, m, margin);
+    }
+    stats_.contacts = int(contacts_.size());
+    for (const ContactConstraint& c : contacts_) stats_.points += c.pointCount;
+}
+
+bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {
+    ContactConstraint c;
+    c.a = a;
+    c.b = b;
+    c.normal = m.normal;
+    c.friction = friction_;
+    c.restitution = restitution_;
+    for (int i = 0; i < m.pointCount; ++i) {
+        if (m.points[i].separation > margin) continue;
+        ContactPointConstraint& cp = c.points[c.pointCount++];
+        cp.rA = m.points[i].point - bodies_[a].position;
+        cp.rB = m.points[i].point - bodies_[b].position;
+        cp.baseSeparation = m.points[i].separation;
+        cp.localAnchorA = rotate(cp.rA, -bodies_[a].angle);
+    }
+    if (c.pointCount == 0) return false;
+    // Against a static body the spring is twice as stiff (Box2D v3's static softness): there is
+    // only one body's mass in it, so the same frequency would be half as firm.
+    const bool againstStatic = bodies_[a].isStatic || bodies_[b].isStatic;
+    const double hertz = std::min(settings_.contactHertz, 0.25 * settings_.rate * settings_.substeps);
+    c.softness = makeSoft(againstStatic ? 2 * hertz : hertz, settings_.dampingRatio, h_ / settings_.substeps);
+    carryImpulses(c);
+    contacts_.push_back(c);
+    return true;
+}
+
+// Impacts within the step, in time order, each resolved exactly as the event-driven solver does
+// (resolveCollision: the lecture's formula, with friction when the scene has it) at its exact
+// time of impact, from the bodies' motion as earlier impacts of this step left it. A body that
+// took an impact is then given the start-of-step state that its new motion implies (its
+// "virtual start"): v0' = v+ - g t and x0' = x(t) - v+ t + g t^2 / 2, so that the rest of the
+// step, done by the sub-steps like any other, carries it on from the impact along the exact
+// path. Contacts that last are left to the soft contact solver.
+void SteppedWorld::resolveImpacts() {
+    if (impactEvents_.empty()) return;
+    // Candidate pairs of each body, to find the new meetings of a body an impact redirected.
+    // (Pairs in lasting contact are left to the soft contact solver.)
+    std::vector<std::vector<int>> partners(bodies_.size());
+    for (size_t pair = 0; pair < pairs_.size(); ++pair) {
+        if (pairHasContact_[pair]) continue;
+        const auto [a, b] = pairs_[pair];
+        partners[a].push_back(b), partners[b].push_back(a);
+    }
+    std::vector<int> version(bodies_.size(), 0);  // impacts taken so far, per body
+    struct Queued {
+        ImpactEvent e;
+        int versionA, versionB;
+        bool operator>(const Queued& o) const {
+            return e.t > o.e.t || (e.t == o.e.t && std::make_pair(e.a, e.b) > std::make_pair(o.e.a, o.e.b));
+        }
+    };
+    std::priority_queue<Queued, std::vector<Queued>, std::greater<Queued>> queue;
+    for (const ImpactEvent& e : impactEvents_) queue.push({e, 0, 0});
+    ToiSettings toi;
+    toi.tolerance = toiTolerance();
+    const int maxImpacts = 64 * int(bodies_.size()) + 64;  // guard against a pair that never lets go
+    while (!queue.empty() && int(impacts_.size()) < maxImpacts) {
+        const Queued q = queue.top();
+        queue.pop();
+        const ImpactEvent& e = q.e;
+        if (q.versionA != version[e.a] || q.versionB != version[e.b]) continue;  // stale
+        Body A = advanced(virtualStart(e.a), gravityOn(e.a), e.t);
+        Body B = advanced(virtualStart(e.b), gravityOn(e.b), e.t);
+        const Manifold m = collide(A, B, slop_);
+        ResponseSettings response;
+        response.models = models_;
+        response.friction = friction_;
+        // An impact too slow to bounce visibly at this step rate is taken as perfectly inelastic,
+        // so a ball bouncing to rest stops after finitely many bounces.
+        const double approach = (A.pointVelocity(m.points[0].point) - B.pointVelocity(m.points[0].point)).dot(m.normal);
+        response.restitution = approach < threshold_ ? 0.0 : restitution_;
+        CollisionRecord record = resolveCollision(A, B, m, response);
+        if (record.impulse == 0) continue;  // already separating: no impact
+        record.time = time_ + e.t;
+        record.body1 = e.a;
+        record.body2 = e.b;
+        impacts_.push_back(record);
+        setVirtualStart(e.a, A, e.t);
+        setVirtualStart(e.b, B, e.t);
+        for (int body : {e.a, e.b}) version[body] += bodies_[body].isStatic ? 0 : 1;  // a wall stays put
+        // The two redirected bodies may now meet others (or each other again) later in the step.
+        for (int body : {e.a, e.b}) {
+            if (bodies_[body].isStatic) continue;
+            const Body moved = virtualStart(body);
+            for (int other : partners[body]) {
+                const Body o = virtualStart(other);
+                const Body atE = advanced(moved, gravityOn(body), e.t), oAtE = advanced(o, gravityOn(other), e.t);
+                const std::optional<double> later =
+                    timeOfImpact(atE, gravityOn(body), oAtE, gravityOn(other), h_ - e.t, toi);
+                if (!later) continue;
+                const int a = std::min(body, other), b = std::max(body, other);
+                queue.push({ImpactEvent{e.t + *later, a, b}, version[a], version[b]});
+            }
+        }
+    }
+    stats_.impacts = int(impacts_.size());
+}
+
+Body SteppedWorld::virtualStart(int i) const {
+    Body b = bodies_[i];
+    const SolverBody& s = solver_[i];
+    b.position += s.dp;
+    b.angle += s.dq;
+    b.velocity = s.v;
+    b.angularVelocity = s.w;
+    return b;
+}
+
+void SteppedWorld::setVirtualStart(int i, const Body& atImpact, double t) {
+    if (bodies_[i].isStatic) return;
+    SolverBody& s = solver_[i];
+    const Vec2 g = gravityOn(i);
+    s.v = atImpact.velocity - g * t;
+    s.dp = atImpact.position - atImpact.velocity * t + 0.5 * g * t * t - bodies_[i].position;
+    s.w = models_.rotation ? atImpact.angularVelocity : 0.0;
+    s.dq = atImpact.angle - s.w * t - bodies_[i].angle;
+    s.cosDq = std::cos(s.dq);
+    s.sinDq = std::sin(s.dq);
+}
+
+// Warm start: a point that persists from the last step (same pair, anchor on body A within a
+// small distance) starts from the impulse it ended with.
+void SteppedWorld::carryImpulses(ContactConstraint& fresh) {
+    if (!settings_.warmStart) return;
+    const auto key = std::make_pair(fresh.a, fresh.b);
+    const auto old = std::lower_bound(previous_.begin(), previous_.end(), key, [](const ContactConstraint& c, const auto& k) {
+        return std::make_pair(c.a, c.b) < k;
+    });
+    if (old == previous_.end() || old->a != fresh.a || old->b != fresh.b) return;
+    if (old->normal.dot(fresh.normal) < 0.95) return;  // the contact turned: start afresh
+    const double near = 0.1 * std::min(radius_[fresh.a], radius_[fresh.b]) + 2 * slop_;
+    for (int i = 0; i < fresh.pointCount; ++i) {
+        ContactPointConstraint& cp = fresh.points[i];
+        for (int k = 0; k < old->pointCount; ++k) {
+            if ((old->points[k].localAnchorA - cp.localAnchorA).squaredNorm() > near * near) continue;
+            cp.normalImpulse = old->points[k].normalImpulse;
+            cp.tangentImpulse = old->points[k].tangentImpulse;
+            break;
+        }
+    }
+}
+
+void SteppedWorld::loadSolverBodies() {
+    for (size_t i = 0; i < bodies_.size(); ++i) {
+        const Body& b = bodies_[i];
+        SolverBody& s = solver_[i];
+        s.v = b.velocity;
+        s.w = models_.rotation ? b.angularVelocity : 0.0;
+        s.dp = Vec2::Zero();
+        s.dq = 0;
+        s.cosDq = 1;
+        s.sinDq = 0;
+        s.invMass = b.invMass;
+        s.invI = models_.rotation ? b.invInertia : 0.0;
+    }
+}
+
+void SteppedWorld::integrateVelocities(double h) {
+    if (!models_.gravity) return;
+    for (size_t i = 0; i < bodies_.size(); ++i)
+        if (!bodies_[i].isStatic) solver_[i].v += gravity_ * h;
+}
+
+void SteppedWorld::integratePositions(double h) {
+    const bool ballistic = settings_.integrator == Integrator::Ballistic && models_.gravity;
+    for (size_t i = 0; i < bodies_.size(); ++i) {
+        if (bodies_[i].isStatic) continue;
+        SolverBody& s = solver_[i];
+        // Ballistic: v already holds v0 + g h, so v0 h + g h^2 / 2 = v h - g h^2 / 2.
+        s.dp += (ballistic && !s.pushed) ? Vec2(s.v * h - 0.5 * gravity_ * h * h) : Vec2(s.v * h);
+        if (s.w != 0) {
+            s.dq += s.w * h;
+            s.cosDq = std::cos(s.dq);
+            s.sinDq = std::sin(s.dq);
+        }
+    }
+}
+
+// Writes the step's motion back, unless something became NaN or infinite: then the bodies
+// keep their state from before the step and failure() names the first bad value.
+bool SteppedWorld::storeBodies() {
+    const double end = time_ + h_;
+    for (size_t i = 0; i < bodies_.size(); ++i) {
+        if (bodies_[i].isStatic) continue;
+        const SolverBody& s = solver_[i];
+        const char* bad = nullptr;
+        if (!(bodies_[i].position + s.dp).allFinite()) bad = "position";
+        else if (!std::isfinite(bodies_[i].angle + s.dq)) bad = "angle";
+        else if (!s.v.allFinite()) bad = "velocity";
+        else if (!std::isfinite(s.w)) bad = "angular velocity";
+        if (bad) {
+            failure_ = SteppedFailure{int(i), end, bad};
+            contacts_.clear();
+            return false;
+        }
+    }
+    for (size_t i = 0; i < bodies_.size(); ++i) {
+        if (bodies_[i].isStatic) continue;
+        Body& b = bodies_[i];
+        const SolverBody& s = solver_[i];
+        b.position += s.dp;
+        b.angle += s.dq;
+        b.velocity = s.v;
+        if (models_.rotation) b.angularVelocity = s.w;
+    }
+    time_ = end;
+    return true;
+}
+
+SimulationResult simulateStepped(const std::vector<Body>& bodies, const WorldSettings& world,
+                                 const SteppedSettings& settings) {
+    SimulationResult result;
+    result.models = modelsFor(bodies, world);
+    result.sceneSize = sceneSize(bodies);
+    SteppedWorld sim(bodies, world, settings);
+    result.tolerance = sim.linearSlop();
+    auto keyframe = [&](double t) {
+        Keyframe k;
+        k.time = t;
+        k.bodies = sim.bodies();
+        for (const Body& b : k.bodies) k.accel.push_back(Acceleration{b.isStatic ? Vec2::Zero() : world.gravity, 0});
+        k.restingOn.assign(k.bodies.size(), -1);
+        result.keyframes.push_back(std::move(k));
+    };
+    keyframe(0);
+    keyframe(0);  // the same layout as the exact solver's: before and after t = 0
+    const double duration = world.duration.value_or(0);
+    // Round to whole steps: the last step ends at or just past the duration.
+    const long steps = long(std::ceil(duration * settings.rate - 1e-9));
+    result.stop = StopReason::Duration;
+    for (long k = 0; k < steps; ++k) {
+        if (!sim.step()) {
+            const SteppedFailure& f = sim.failure();
+            std::ostringstream os;
+            os << "the " << f.quantity << " of body " << f.body + 1 << " stopped being finite at t = " << f.time
+               << " s (time-stepped solver, " << settings.rate << " Hz)";
+            result.problem = os.str();
+            result.problemBodies = {f.body, -1};
+            result.stop = StopReason::NonFinite;
+            break;
+        }
+        keyframe(sim.time());
+    }
+    result.endTime = sim.time();
+    return result;
+}
+
+}  // namespace impulse

@@ -1,0 +1,112 @@
+// The time-stepped solver: many bodies and lasting contacts, at a fixed step rate.
+//
+// Where the event-driven solver (world.hpp) finds every collision at its exact instant, this one
+// advances all bodies by a fixed step and resolves whatever touches within it: cheaper per unit
+// of simulated time when contacts are many and lasting (a pile, a stack), at the price of errors
+// of the order of the step. SteppedWorld::step reads as the algorithm's table of contents.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "body.hpp"
+#include "broad_phase.hpp"
+#include "contact_solver.hpp"
+#include "models.hpp"
+#include "stepped_settings.hpp"
+#include "trace.hpp"
+#include "world.hpp"
+
+namespace impulse {
+
+// A quantity that stopped being finite: which body, when, what.
+struct SteppedFailure {
+    int body = -1;
+    double time = 0;         // s, the end of the step that produced it
+    std::string quantity;    // "position", "angle", "velocity" or "angular velocity"
+};
+
+// What the last step found and did (for the benchmark and the tests).
+struct SteppedStepStats {
+    int candidatePairs = 0;     // from the broad phase
+    int contacts = 0;           // pairs with a contact constraint
+    int points = 0;
+    int impacts = 0;            // resolved at their time of impact (Continuous::TimeOfImpact)
+    double maxPenetration = 0;  // m, deepest overlap at the start of the step (>= 0)
+};
+
+class SteppedWorld {
+public:
+    // Bodies must not overlap deeply at the start (the soft contacts would push them apart,
+    // but that is not the scene the lesson describes: check with findOverlaps).
+    SteppedWorld(std::vector<Body> bodies, const WorldSettings& world, const SteppedSettings& settings);
+
+    // Advances by one step of 1 / rate seconds. Returns false, leaving the bodies as they were
+    // before the step, if the step produced a non-finite value (see failure()).
+    bool step();
+
+    const std::vector<Body>& bodies() const { return bodies_; }
+    double time() const { return time_; }
+    double stepLength() const { return h_; }
+    double linearSlop() const { return slop_; }
+    double restitutionThreshold() const { return threshold_; }
+    const Models& models() const { return models_; }
+    const SteppedStepStats& lastStep() const { return stats_; }
+    // The impacts of the last step, each with the record the event-driven solver would write.
+    const std::vector<CollisionRecord>& lastImpacts() const { return impacts_; }
+    const SteppedFailure& failure() const { return failure_; }
+
+private:
+    // The phases of a step, in order.
+    void findCandidatePairs();
+    void updateContacts();
+    void loadSolverBodies();
+    void integrateVelocities(double h);
+    void integratePositions(double h);
+    bool storeBodies();
+
+    Vec2 gravityOn(int i) const { return bodies_[i].isStatic ? Vec2::Zero() : gravity_; }
+    double reachOverStep(int i) const;
+    // Separations below this count as touching for the time of impact (resting bodies sit at
+    // or below 0, inside the slop).
+    double toiTolerance() const { return 1e-3 * slop_; }
+    bool addContact(int a, int b, const Manifold& m, double margin);
+    void resolveImpacts();
+    Body virtualStart(int i) const;
+    void setVirtualStart(int i, const Body& atImpact, double t);
+
+    struct ImpactEvent {
+        double t;  // s after the start of the step
+        int a, b;
+    };
+    void carryImpulses(ContactConstraint& fresh);
+
+    std::vector<Body> bodies_;
+    SteppedSettings settings_;
+    Models models_;
+    Vec2 gravity_;
+    double friction_, restitution_;
+    double h_, slop_, threshold_;
+    double time_ = 0;
+    std::vector<double> radius_;             // bounding radius of each body
+    std::vector<bool> isStatic_;
+    std::vector<Aabb> boxes_;
+    std::vector<std::pair<int, int>> pairs_;
+    std::vector<char> pairHasContact_;  // per candidate pair: has a soft contact this step
+    std::vector<ContactConstraint> contacts_, previous_;
+    std::vector<SolverBody> solver_;
+    std::vector<ImpactEvent> impactEvents_;
+    std::vector<CollisionRecord> impacts_;
+    SteppedStepStats stats_;
+    SteppedFailure failure_;
+};
+
+// Runs the scene for world.duration (required) and records a keyframe after every step, so the
+// renderer and stateAt() serve both solvers. `collisions` stays empty: the stepped solver keeps no
+// per-collision derivation (the worked solutions are the exact solver's). A non-finite step stops
+// the run with StopReason::NonFinite and `problem` naming the body, time and quantity.
+SimulationResult simulateStepped(const std::vector<Body>& bodies, const WorldSettings& world,
+                                 const SteppedSettings& settings);
+
+}  // namespace impulse
