@@ -125,8 +125,10 @@ add_executable(impulse
   src/cli/main.cpp
   src/cli/render_command.cpp
   src/cli/compare_command.cpp
+  src/cli/bench_command.cpp
+  src/cli/bench_measure.cpp
   src/cli/step_through.cpp)
-target_link_libraries(impulse PRIVATE impulse_explain impulse_render CLI11::CLI11)
+target_link_libraries(impulse PRIVATE impulse_explain impulse_render impulse_scenes CLI11::CLI11)
 if(box2d_FOUND)
   target_link_libraries(impulse PRIVATE impulse_reference)
   target_compile_definitions(impulse PRIVATE IMPULSE_HAVE_BOX2D)

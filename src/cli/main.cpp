@@ -14,6 +14,7 @@
 #include "lesson/bundled_lessons.hpp"
 #include "lesson/lesson.hpp"
 #include "lesson/suggest.hpp"
+#include "bench_command.hpp"
 #include "compare_command.hpp"
 #include "render_command.hpp"
 #include "step_through.hpp"
@@ -99,6 +100,7 @@ int main(int argc, char** argv) {
     app.footer("Examples:\n  impulse solve lessons/7.1-oblique-balls.toml\n  impulse step 7.2\n"
                "  impulse solve 7.1 --json\n  impulse validate lessons/*.toml\n"
                "  impulse render lessons/7.2-spinning-boxes.toml --out frames\n  impulse compare 7.1 --hz 120\n"
+               "  impulse bench --quick\n"
                "  impulse lessons");
     Options o;
 
@@ -130,18 +132,20 @@ int main(int argc, char** argv) {
     CLI::App* renderCmd = addRenderCommand(app, renderOptions);
     CompareOptions compareOptions;
     CLI::App* compareCmd = addCompareCommand(app, compareOptions);
+    BenchOptions benchOptions;
+    CLI::App* benchCmd = addBenchCommand(app, benchOptions);
 
     app.add_subcommand("lessons", "List the bundled lessons with their titles")
         ->footer("Example:\n  impulse lessons");
 
     // CLI11 would only say "a subcommand is required" for a misspelt one: name it instead.
     if (argc > 1 && argv[1][0] != '-') {
-        const std::vector<std::string> commands = {"solve", "step", "validate", "render", "compare", "lessons"};
+        const std::vector<std::string> commands = {"solve", "step", "validate", "render", "compare", "bench", "lessons"};
         const std::string word = argv[1];
         if (std::find(commands.begin(), commands.end(), word) == commands.end()) {
             std::cerr << "impulse: unknown command '" << word << "'";
             if (auto s = closestMatch(word, commands)) std::cerr << "; did you mean '" << *s << "'?";
-            std::cerr << "\nCommands: solve, step, validate, render, compare, lessons. Run 'impulse --help' for more.\n";
+            std::cerr << "\nCommands: solve, step, validate, render, compare, bench, lessons. Run 'impulse --help' for more.\n";
             return kUsageError;
         }
     }
@@ -163,6 +167,7 @@ int main(int argc, char** argv) {
         if (validateCmd->parsed()) return validate(o, argv0);
         if (renderCmd->parsed()) return runRender(renderOptions, argv0);
         if (compareCmd->parsed()) return runCompare(compareOptions, argv0);
+        if (benchCmd->parsed()) return runBench(benchOptions, argv0);
         return listLessons(argv0);
     } catch (const LessonError& e) {
         std::cerr << e.what() << "\n";

@@ -129,7 +129,15 @@ void SteppedWorld::updateContacts() {
         // is resolved as an event (resolveImpacts). A pair that does not meet gets no speculative
         // contact, whose straight-line prediction along the start normal would push too early and
         // along the wrong normal.
-        if (settings_.continuous == Continuous::TimeOfImpact && m.separation > toiTolerance()) {
+        // A contact that already existed last step stays with the soft solver while it is within
+        // the slop (resting bodies hover there); only pairs coming from apart are impacts.
+        // So does a pair that is near and closing too slowly to bounce (a pile settling): as an
+        // impact it would only be resolved again and again with e = 0.
+        const double touching = hadContact(a, b) ? slop_ : toiTolerance();
+        const Vec2 x = m.points[0].point;
+        const double approach = (bodies_[a].pointVelocity(x) - bodies_[b].pointVelocity(x)).dot(m.normal);
+        const bool settling = m.separation <= 4 * slop_ && approach < threshold_;
+        if (settings_.continuous == Continuous::TimeOfImpact && m.separation > touching && !settling) {
             const std::optional<double> t = timeOfImpact(bodies_[a], gravityOn(a), bodies_[b], gravityOn(b), h_, toi);
             if (t) impactEvents_.push_back({*t, a, b});
             continue;
@@ -258,6 +266,14 @@ void SteppedWorld::setVirtualStart(int i, const Body& atImpact, double t) {
     s.dq = atImpact.angle - s.w * t - bodies_[i].angle;
     s.cosDq = std::cos(s.dq);
     s.sinDq = std::sin(s.dq);
+}
+
+bool SteppedWorld::hadContact(int a, int b) const {
+    const auto key = std::make_pair(a, b);
+    const auto old = std::lower_bound(previous_.begin(), previous_.end(), key, [](const ContactConstraint& c, const auto& k) {
+        return std::make_pair(c.a, c.b) < k;
+    });
+    return old != previous_.end() && old->a == a && old->b == b;
 }
 
 // Warm start: a point that persists from the last step (same pair, anchor on body A within a

@@ -81,6 +81,7 @@ private:
         int a, b;
     };
     void carryImpulses(ContactConstraint& fresh);
+    bool hadContact(int a, int b) const;  // the pair had a contact constraint in the last step
 
     std::vector<Body> bodies_;
     SteppedSettings settings_;

@@ -38,7 +38,7 @@ struct Box2DScene::World {
 Box2DScene::Box2DScene(const Lesson& lesson, const Box2DSettings& s) : settings_(s) {
     const Vec2 g = lesson.settings.gravity;
     world_ = std::make_unique<World>(b2Vec2(float(g.x()), float(g.y())));
-    world_->world.SetContactListener(&world_->listener);
+    if (s.listenForImpulses) world_->world.SetContactListener(&world_->listener);
     for (const Body& b : lesson.bodies) {
         b2BodyDef def;
         def.type = b.isStatic ? b2_staticBody : b2_dynamicBody;

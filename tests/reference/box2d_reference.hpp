@@ -25,6 +25,7 @@ struct Box2DSettings {
     int positionIterations = 3;
     double restitutionThreshold = 0;   // m/s; 0 for exact restitution (Box2D's default is 1)
     bool bullet = false;               // continuous collision for dynamic-dynamic pairs
+    bool listenForImpulses = true;     // false: no contact listener (for timing; runToFirstCollision needs it)
 };
 
 struct BodySnapshot {

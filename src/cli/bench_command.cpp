@@ -1,0 +1,350 @@
+#include "bench_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bench_measure.hpp"
+#include "lesson/bundled_lessons.hpp"
+#include "lesson/lesson.hpp"
+#include "physics/stepped_world.hpp"
+#include "render/chart.hpp"
+
+namespace impulse {
+namespace {
+
+EngineSetting impulseDefault() {
+    EngineSetting s;
+    s.engine = "impulse";
+    s.label = "default";
+    s.isDefault = true;
+    return s;
+}
+
+EngineSetting box2dDefault() {
+    EngineSetting s;
+    s.engine = "box2d";
+    s.label = "default";
+    s.isDefault = true;
+    return s;
+}
+
+// The sweep: each point changes one setting from the engine's defaults.
+std::vector<EngineSetting> sweep(bool quick) {
+    std::vector<EngineSetting> out;
+    auto vary = [&](EngineSetting s, const std::string& label) {
+        s.isDefault = false;
+        s.label = label;
+        out.push_back(s);
+    };
+    out.push_back(impulseDefault());
+    for (int n : quick ? std::vector<int>{1, 8} : std::vector<int>{1, 2, 8}) {
+        EngineSetting s = impulseDefault();
+        s.impulse.substeps = n;
+        vary(s, "substeps=" + std::to_string(n));
+    }
+    if (!quick) {
+        for (double hz : {30.0, 120.0, 240.0}) {
+            EngineSetting s = impulseDefault();
+            s.impulse.rate = hz;
+            vary(s, "rate=" + std::to_string(int(hz)));
+        }
+        EngineSetting s = impulseDefault();
+        s.impulse.iterations = 2;
+        vary(s, "iterations=2");
+        s = impulseDefault();
+        s.impulse.integrator = Integrator::SymplecticEuler;
+        vary(s, "integrator=symplectic-euler");
+        for (Continuous c : {Continuous::Speculative, Continuous::Off}) {
+            s = impulseDefault();
+            s.impulse.continuous = c;
+            vary(s, std::string("continuous=") + continuousName(c));
+        }
+    }
+    if (!box2dAvailable()) return out;
+    out.push_back(box2dDefault());
+    for (int n : quick ? std::vector<int>{1} : std::vector<int>{1, 2, 4, 16}) {
+        EngineSetting s = box2dDefault();
+        s.box2dVelocityIterations = n;
+        vary(s, "velocity_iterations=" + std::to_string(n));
+    }
+    if (!quick) {
+        for (double hz : {120.0, 240.0}) {
+            EngineSetting s = box2dDefault();
+            s.box2dHz = hz;
+            vary(s, "rate=" + std::to_string(int(hz)));
+        }
+        EngineSetting s = box2dDefault();
+        s.box2dRestitutionThreshold = 0;
+        vary(s, "restitution_threshold=0");
+        s = box2dDefault();
+        s.box2dBullet = true;
+        vary(s, "bullet");
+    }
+    return out;
+}
+
+std::string fixed(double x, int digits) {
+    std::ostringstream os;
+    os << std::setprecision(digits) << x;
+    return os.str();
+}
+
+nlohmann::json rowJson(const BenchRow& r) {
+    nlohmann::json settings = nlohmann::json::object();
+    for (const auto& [k, v] : r.setting.describe()) settings[k] = v;
+    nlohmann::json metrics = nlohmann::json::object();
+    for (const auto& [k, v] : r.metrics) metrics[k] = (k == "stands") ? nlohmann::json(v != 0) : nlohmann::json(v);
+    return {{"scene", r.scene},
+            {"engine", r.setting.engine},
+            {"mode", r.setting.engine == "impulse" ? "stepped" : "box2d"},
+            {"label", r.setting.label},
+            {"default", r.setting.isDefault},
+            {"settings", settings},
+            {"us_per_step", r.usPerStep},
+            {"metrics", metrics}};
+}
+
+void writeCsv(const std::string& path, const std::vector<BenchRow>& rows) {
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    out << "scene,engine,label,default,us_per_step,metric,value\n";
+    for (const BenchRow& r : rows)
+        for (const auto& [k, v] : r.metrics)
+            out << r.scene << "," << r.setting.engine << "," << r.setting.label << "," << (r.setting.isDefault ? 1 : 0)
+                << "," << std::setprecision(6) << r.usPerStep << "," << k << "," << std::setprecision(10) << v << "\n";
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+// Error against time per step, log-log, one series per engine (its defaults a series of their own).
+void writeCharts(const std::string& dir, const std::vector<BenchRow>& rows, std::vector<std::string>& written) {
+    std::vector<std::string> scenes;
+    for (const BenchRow& r : rows)
+        if (!r.errorMetric.empty() && std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end())
+            scenes.push_back(r.scene);
+    constexpr double floor = 1e-12;  // exact results (error 0) are drawn at this level
+    for (const std::string& scene : scenes) {
+        std::vector<ChartSeries> series;
+        std::string metric;
+        for (const char* engine : {"impulse", "box2d"})
+            for (bool defaults : {false, true}) {
+                ChartSeries s;
+                s.name = std::string(engine == std::string("impulse") ? "impulse stepped" : "Box2D 2.4.1") +
+                         (defaults ? " (default)" : " (sweep)");
+                s.lines = false;
+                for (const BenchRow& r : rows) {
+                    if (r.scene != scene || r.setting.engine != engine || r.setting.isDefault != defaults) continue;
+                    metric = r.errorMetric;
+                    s.x.push_back(r.usPerStep);
+                    s.y.push_back(std::max(r.metrics.at(r.errorMetric), floor));
+                }
+                if (!s.x.empty()) series.push_back(s);
+            }
+        ChartSettings settings;
+        settings.title = scene + ": " + metric + " against time per step (lower left is better)";
+        settings.xLabel = "time per step (us)";
+        settings.yLabel = metric + " (values below 1e-12 drawn at 1e-12)";
+        settings.logX = settings.logY = true;
+        const std::string path = (std::filesystem::path(dir) / ("bench-" + scene + ".png")).string();
+        writeChartPng(path, settings, series);
+        written.push_back(path);
+    }
+}
+
+const BenchRow* find(const std::vector<BenchRow>& rows, const std::string& scene, const std::string& engine) {
+    for (const BenchRow& r : rows)
+        if (r.scene == scene && r.setting.engine == engine && r.setting.isDefault) return &r;
+    return nullptr;
+}
+
+void printTable(std::ostream& os, const std::vector<BenchRow>& rows) {
+    os << std::left << std::setw(18) << "scene" << std::setw(9) << "engine" << std::setw(30) << "setting" << std::right
+       << std::setw(11) << "us/step" << "  error\n";
+    for (const BenchRow& r : rows) {
+        os << std::left << std::setw(18) << r.scene << std::setw(9) << r.setting.engine << std::setw(30)
+           << (r.setting.label + (r.setting.isDefault ? " *" : "")) << std::right << std::setw(11)
+           << fixed(r.usPerStep, 4) << "  ";
+        bool first = true;
+        for (const auto& [k, v] : r.metrics) {
+            if (k == "steps" || k == "bodies") continue;
+            os << (first ? "" : ", ") << k << " " << (k == "stands" ? (v != 0 ? "yes" : "NO") : fixed(v, 3));
+            first = false;
+        }
+        os << "\n";
+    }
+    os << "(* = the engine's default settings)\n";
+}
+
+// The targets, each from rows measured side by side in this run.
+void printVerdicts(std::ostream& os, const std::vector<BenchRow>& rows) {
+    os << "\nimpulse default against Box2D default, same run:\n";
+    for (const std::string scene : {"elastic-gas-100", "pour-1000", "pyramid-20", "seed-7.1-gap"}) {
+        const BenchRow* a = find(rows, scene, "impulse");
+        const BenchRow* b = find(rows, scene, "box2d");
+        if (!a) continue;
+        os << "  " << std::left << std::setw(16) << scene << std::right;
+        if (b) os << " time ratio impulse/Box2D " << fixed(a->usPerStep / b->usPerStep, 3);
+        const std::string& m = a->errorMetric;
+        os << ", " << m << " " << fixed(a->metrics.at(m), 3);
+        if (b) os << " vs " << fixed(b->metrics.at(m), 3);
+        if (scene == "pyramid-20")
+            os << ", stands: " << (a->metrics.at("stands") ? "yes" : "no") << (b ? std::string(" vs ") + (b->metrics.at("stands") ? "yes" : "no") : "");
+        os << "\n";
+    }
+    std::vector<const BenchRow*> scaling;
+    for (const BenchRow& r : rows)
+        if (r.scene.rfind("scaling-", 0) == 0 && r.setting.engine == "impulse") scaling.push_back(&r);
+    if (scaling.size() >= 2) {
+        os << "Scaling (elastic gas, impulse default): ";
+        for (const BenchRow* r : scaling) os << r->metrics.at("bodies") << " bodies " << fixed(r->usPerStep, 4) << " us; ";
+        const double n0 = scaling.front()->metrics.at("bodies"), n1 = scaling.back()->metrics.at("bodies");
+        const double growth = scaling.back()->usPerStep / scaling.front()->usPerStep;
+        os << "\n  time grew " << fixed(growth, 3) << "x for " << fixed(n1 / n0, 3) << "x the bodies; n log n would be "
+           << fixed(n1 * std::log(n1) / (n0 * std::log(n0)), 3) << "x\n";
+    }
+}
+
+int benchScenes(const BenchOptions& o) {
+    BenchBudget budget;
+    budget.repeats = o.repeats > 0 ? o.repeats : (o.quick ? 1 : 3);
+    budget.timedSteps = o.quick ? 500 : 2000;
+    std::vector<BenchRow> rows;
+    const std::vector<EngineSetting> settings = sweep(o.quick);
+    auto progress = [&](const std::string& what) {
+        if (!o.json) std::cerr << "  " << what << "\n";
+    };
+    for (const EngineSetting& s : settings) {
+        progress(s.engine + " " + s.label);
+        rows.push_back(benchElasticGas(s, budget));
+        rows.push_back(benchPour(s, budget));
+        rows.push_back(benchPyramid(s, budget));
+        rows.push_back(benchSeedGap(s));
+    }
+    long rssAfterBuild = 0;
+    for (int n : {100, 1000, 10000})
+        for (const EngineSetting& s : {impulseDefault(), box2dDefault()}) {
+            if (s.engine == "box2d" && !box2dAvailable()) continue;
+            progress("scaling " + std::to_string(n) + " " + s.engine);
+            rows.push_back(benchScaling(n, s, budget));
+        }
+    // Memory: 10,000 bodies, resident size early in a long run and at its end (no growth).
+    {
+        progress("memory, 10,000 bodies");
+        const long before = residentKiB();
+        const Scene gas = elasticGas(10000, 1);
+        SteppedWorld world(gas.bodies, gas.world, SteppedSettings{});
+        const int steps = o.quick ? 300 : 3000;
+        for (int k = 0; k < 100; ++k) world.step();
+        rssAfterBuild = residentKiB();
+        for (int k = 100; k < steps; ++k) world.step();
+        BenchRow r;
+        r.scene = "memory-10000";
+        r.setting = impulseDefault();
+        r.metrics["rss_before_kib"] = double(before);
+        r.metrics["rss_at_step_100_kib"] = double(rssAfterBuild);
+        r.metrics["rss_at_end_kib"] = double(residentKiB());
+        r.metrics["peak_rss_kib"] = double(peakResidentKiB());
+        r.metrics["steps"] = steps;
+        rows.push_back(r);
+    }
+
+    std::filesystem::create_directories(o.out);
+    nlohmann::json doc;
+    doc["rows"] = nlohmann::json::array();
+    for (const BenchRow& r : rows) doc["rows"].push_back(rowJson(r));
+    doc["quick"] = o.quick;
+    const std::string jsonPath = (std::filesystem::path(o.out) / "bench.json").string();
+    const std::string csvPath = (std::filesystem::path(o.out) / "bench.csv").string();
+    std::ofstream(jsonPath) << doc.dump(2) << "\n";
+    writeCsv(csvPath, rows);
+    std::vector<std::string> charts;
+    writeCharts(o.out, rows, charts);
+    if (o.json) {
+        std::cout << doc.dump(2) << "\n";
+        return 0;
+    }
+    printTable(std::cout, rows);
+    printVerdicts(std::cout, rows);
+    std::cout << "Memory, 10,000 bodies: resident " << rows.back().metrics["rss_at_step_100_kib"] << " KiB at step 100, "
+              << rows.back().metrics["rss_at_end_kib"] << " KiB at step " << rows.back().metrics["steps"]
+              << "; peak of the whole benchmark " << rows.back().metrics["peak_rss_kib"] << " KiB\n";
+    std::cout << "Wrote " << jsonPath << ", " << csvPath;
+    for (const auto& c : charts) std::cout << ", " << c;
+    std::cout << "\n";
+    return 0;
+}
+
+int benchOneLesson(const BenchOptions& o, const std::string& argv0) {
+    const Lesson lesson = loadLesson(resolveLessonArgument(o.lesson, argv0));
+    if (!lesson.settings.duration)
+        throw LessonError(lesson.path, SourceLocation{}, "duration",
+                          "impulse bench LESSON needs a 'duration' (s) to run the stepped solver for");
+    Scene scene;
+    scene.name = std::filesystem::path(lesson.path).stem().string();
+    scene.bodies = lesson.bodies;
+    scene.world = lesson.settings;
+    // The exact solver is the reference where it can serve the scene.
+    std::optional<SimulationResult> exact;
+    const SimulationResult r = simulate(lesson.bodies, lesson.settings);
+    if (r.stop == StopReason::Duration || r.stop == StopReason::NoMoreCollisions) exact = r;
+    else if (!o.json)
+        std::cerr << "impulse: the exact solver cannot serve this scene (" << r.problem
+                  << "); no error column\n";
+    BenchBudget budget;
+    budget.repeats = o.repeats > 0 ? o.repeats : 3;
+    std::vector<BenchRow> rows;
+    for (const EngineSetting& s : sweep(o.quick)) rows.push_back(benchLesson(scene, exact ? &*exact : nullptr, s, budget));
+    std::filesystem::create_directories(o.out);
+    nlohmann::json doc;
+    doc["rows"] = nlohmann::json::array();
+    for (const BenchRow& row : rows) doc["rows"].push_back(rowJson(row));
+    std::ofstream(std::filesystem::path(o.out) / "bench.json") << doc.dump(2) << "\n";
+    writeCsv((std::filesystem::path(o.out) / "bench.csv").string(), rows);
+    std::vector<std::string> charts;
+    if (exact) writeCharts(o.out, rows, charts);
+    if (o.json) std::cout << doc.dump(2) << "\n";
+    else {
+        printTable(std::cout, rows);
+        std::cout << "Errors are against the exact solver at the same instant. Wrote " << o.out << "/bench.json, bench.csv";
+        for (const auto& c : charts) std::cout << ", " << c;
+        std::cout << "\n";
+    }
+    return 0;
+}
+
+}  // namespace
+
+CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
+    CLI::App* cmd = app.add_subcommand(
+        "bench", "Measure the stepped solver's speed against its accuracy, beside Box2D 2.4.1");
+    cmd->add_option("LESSON", o.lesson,
+                    "A lesson (with a duration) to run under the sweep, against the exact solver; "
+                    "without it, the benchmark scenes");
+    cmd->add_flag("--quick", o.quick, "A reduced sweep (under a minute)");
+    cmd->add_flag("--json", o.json, "Print the rows as JSON instead of the table");
+    cmd->add_option("--out", o.out, "Folder for bench.json, bench.csv and the charts")->capture_default_str();
+    cmd->add_option("--repeats", o.repeats, "Timed repeats per point (median; default 3, 1 with --quick)")
+        ->check(CLI::Range(1, 100));
+    cmd->footer(
+        "Scenes: elastic-gas-100 (energy_drift after 10,000 steps at 60 Hz), pour-1000 (max_penetration, m),\n"
+        "pyramid-20 (stands, max_drift after 10 s), seed-7.1-gap (velocity_error against the sheet, m/s, worst\n"
+        "over gaps spanning one step's travel), time per step for 100/1,000/10,000 circles, and resident memory\n"
+        "for 10,000 bodies. Each point is the median of repeated runs after a warm-up; Box2D runs the same scenes\n"
+        "in the same process. Compare ratios within one run: these machines vary by +-30% between runs.\n"
+        "Examples:\n  impulse bench --quick\n  impulse bench --json > bench.json\n"
+        "  impulse bench lessons/ball-dropped-on-floor.toml");
+    return cmd;
+}
+
+int runBench(const BenchOptions& o, const std::string& argv0) {
+    return o.lesson.empty() ? benchScenes(o) : benchOneLesson(o, argv0);
+}
+
+}  // namespace impulse
