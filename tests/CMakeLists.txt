@@ -9,8 +9,9 @@ add_executable(physics_tests
   test_events.cpp
   test_friction.cpp
   test_sustained_contact.cpp
-  test_random_scenes.cpp)
-target_link_libraries(physics_tests PRIVATE impulse_physics doctest::doctest)
+  test_random_scenes.cpp
+  test_stepped.cpp)
+target_link_libraries(physics_tests PRIVATE impulse_physics impulse_scenes doctest::doctest)
 doctest_discover_tests(physics_tests)
 
 add_executable(lesson_tests
