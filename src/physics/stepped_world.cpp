@@ -94,15 +94,58 @@ double SteppedWorld::reachOverStep(int i) const {
     return (b.velocity.norm() + std::abs(b.angularVelocity) * radius_[i]) * h_ + 0.5 * gravity_.norm() * h_ * h_;
 }
 
+// How much the gap between bodies a and b can close in time dt, from their relative motion:
+// |va - vb| dt + (|wa| rho_a + |wb| rho_b) dt + |ga - gb| dt^2 / 2 (gravity cancels between two
+// moving bodies, so a column falling together is not a column of impacts waiting to happen).
+double SteppedWorld::closingOverStep(int a, int b, double dt) const {
+    const Body& A = bodies_[a];
+    const Body& B = bodies_[b];
+    return ((A.velocity - B.velocity).norm() + std::abs(A.angularVelocity) * radius_[a] +
+            std::abs(B.angularVelocity) * radius_[b]) * dt +
+           0.5 * (gravityOn(a) - gravityOn(b)).norm() * dt * dt;
+}
+
+// When two bodies, moving freely, first touch within `horizon`. Two circles under the same
+// acceleration close along a straight line, so the time has a closed form: the smaller root of
+// |d + v t| = R (stable form t = 2c / (-b + sqrt(b^2 - 4ac)), no cancellation). Everything else
+// goes to the event-driven solver's conservative advancement.
+std::optional<double> SteppedWorld::meetingTime(const Body& A, int a, const Body& B, int b, double horizon,
+                                                const ToiSettings& toi) const {
+    if (isCircle(A.shape) && isCircle(B.shape) && gravityOn(a) == gravityOn(b)) {
+        const double R = std::get<Circle>(A.shape).radius + std::get<Circle>(B.shape).radius;
+        const Vec2 d = B.position - A.position, v = B.velocity - A.velocity;
+        const double qa = v.squaredNorm(), qb = 2 * d.dot(v), qc = d.squaredNorm() - R * R;
+        if (qc <= 0 || qb >= 0 || qa == 0) return std::nullopt;  // touching already, or not closing
+        const double disc = qb * qb - 4 * qa * qc;
+        if (disc < 0) return std::nullopt;  // the paths pass by
+        const double t = 2 * qc / (-qb + std::sqrt(disc));
+        if (t > horizon) return std::nullopt;
+        return t;
+    }
+    return timeOfImpact(A, gravityOn(a), B, gravityOn(b), horizon, toi);
+}
+
 // Broad phase on boxes grown by each body's reach over the step (plus the speculative margin),
 // so a pair that could touch before the step ends is never missed, however fast.
 void SteppedWorld::findCandidatePairs() {
     const double margin = settings_.continuous == Continuous::Off ? slop_ : 4 * slop_;
     for (size_t i = 0; i < bodies_.size(); ++i) {
-        const double r = radius_[i] + reachOverStep(int(i)) + margin;
-        boxes_[i] = Aabb{bodies_[i].position - Vec2(r, r), bodies_[i].position + Vec2(r, r)};
+        const Body& b = bodies_[i];
+        // The shape's own box (a long wall is not a square the size of its length), grown.
+        Vec2 half;
+        if (const Box* box = std::get_if<Box>(&b.shape)) {
+            const double c = std::abs(std::cos(b.angle)), s = std::abs(std::sin(b.angle));
+            const Vec2 e = box->halfExtents();
+            half = Vec2(c * e.x() + s * e.y(), s * e.x() + c * e.y());
+        } else {
+            const double r = std::get<Circle>(b.shape).radius;
+            half = Vec2(r, r);
+        }
+        const double grow = reachOverStep(int(i)) + margin;
+        half += Vec2(grow, grow);
+        boxes_[i] = Aabb{b.position - half, b.position + half};
     }
-    findPairs(boxes_, isStatic_, settings_.allPairsBelow, pairs_);
+    broadPhase_.findPairs(boxes_, isStatic_, settings_.allPairsBelow, pairs_);
     stats_.candidatePairs = int(pairs_.size());
 }
 
@@ -119,9 +162,8 @@ void SteppedWorld::updateContacts() {
     for (size_t pair = 0; pair < pairs_.size(); ++pair) {
         const auto [a, b] = pairs_[pair];
         // Speculative margin: the most the pair can close in one step.
-        const double margin = settings_.continuous == Continuous::Off
-                                  ? 0.0
-                                  : reachOverStep(a) + reachOverStep(b) + 4 * slop_;
+        const double margin =
+            settings_.continuous == Continuous::Off ? 0.0 : closingOverStep(a, b, h_) + 4 * slop_;
         const Manifold m = collide(bodies_[a], bodies_[b], std::max(margin, slop_));
         if (m.separation > margin) continue;
         stats_.maxPenetration = std::max(stats_.maxPenetration, -m.separation);
@@ -131,14 +173,23 @@ void SteppedWorld::updateContacts() {
         // along the wrong normal.
         // A contact that already existed last step stays with the soft solver while it is within
         // the slop (resting bodies hover there); only pairs coming from apart are impacts.
-        // So does a pair that is near and closing too slowly to bounce (a pile settling): as an
-        // impact it would only be resolved again and again with e = 0.
+        // So does a pair that is near and closing too slowly to bounce (a pile settling; with
+        // gravity, near pairs moving apart too, which the pushes of others bring back): as
+        // impacts they would only be resolved again and again with e = 0. Without gravity the
+        // threshold is 0 and every impact stays exact.
         const double touching = hadContact(a, b) ? slop_ : toiTolerance();
         const Vec2 x = m.points[0].point;
         const double approach = (bodies_[a].pointVelocity(x) - bodies_[b].pointVelocity(x)).dot(m.normal);
-        const bool settling = m.separation <= 4 * slop_ && approach < threshold_;
+        const bool settling = m.separation <= 4 * slop_ && approach < threshold_ && (approach > 0 || threshold_ > 0);
+        // A new pair that starts the step touching and closing (it met right at the end of the
+        // last step) is an impact at t = 0.
+        if (settings_.continuous == Continuous::TimeOfImpact && !settling && !hadContact(a, b) &&
+            std::abs(m.separation) <= toiTolerance() && approach > 0) {
+            impactEvents_.push_back({0.0, a, b});
+            continue;
+        }
         if (settings_.continuous == Continuous::TimeOfImpact && m.separation > touching && !settling) {
-            const std::optional<double> t = timeOfImpact(bodies_[a], gravityOn(a), bodies_[b], gravityOn(b), h_, toi);
+            const std::optional<double> t = meetingTime(bodies_[a], a, bodies_[b], b, h_, toi);
             if (t) impactEvents_.push_back({*t, a, b});
             continue;
         }
@@ -232,11 +283,18 @@ void SteppedWorld::resolveImpacts() {
         for (int body : {e.a, e.b}) {
             if (bodies_[body].isStatic) continue;
             const Body moved = virtualStart(body);
+            const Body atE = advanced(moved, gravityOn(body), e.t);
             for (int other : partners[body]) {
                 const Body o = virtualStart(other);
-                const Body atE = advanced(moved, gravityOn(body), e.t), oAtE = advanced(o, gravityOn(other), e.t);
+                const Body oAtE = advanced(o, gravityOn(other), e.t);
+                // Bounding circles that cannot meet in the rest of the step need no search.
+                const double dt = h_ - e.t;
+                const double reach = ((atE.velocity - oAtE.velocity).norm() + std::abs(atE.angularVelocity) * radius_[body] +
+                                      std::abs(oAtE.angularVelocity) * radius_[other]) * dt +
+                                     0.5 * (gravityOn(body) - gravityOn(other)).norm() * dt * dt;
+                if ((atE.position - oAtE.position).norm() - radius_[body] - radius_[other] > reach) continue;
                 const std::optional<double> later =
-                    timeOfImpact(atE, gravityOn(body), oAtE, gravityOn(other), h_ - e.t, toi);
+                    meetingTime(atE, body, oAtE, other, h_ - e.t, toi);
                 if (!later) continue;
                 const int a = std::min(body, other), b = std::max(body, other);
                 queue.push({ImpactEvent{e.t + *later, a, b}, version[a], version[b]});

@@ -15,6 +15,7 @@
 #include "contact_solver.hpp"
 #include "models.hpp"
 #include "stepped_settings.hpp"
+#include "time_of_impact.hpp"
 #include "trace.hpp"
 #include "world.hpp"
 
@@ -68,6 +69,9 @@ private:
 
     Vec2 gravityOn(int i) const { return bodies_[i].isStatic ? Vec2::Zero() : gravity_; }
     double reachOverStep(int i) const;
+    double closingOverStep(int a, int b, double dt) const;
+    std::optional<double> meetingTime(const Body& A, int a, const Body& B, int b, double horizon,
+                                      const ToiSettings& toi) const;
     // Separations below this count as touching for the time of impact (resting bodies sit at
     // or below 0, inside the slop).
     double toiTolerance() const { return 1e-3 * slop_; }
@@ -93,6 +97,7 @@ private:
     std::vector<double> radius_;             // bounding radius of each body
     std::vector<bool> isStatic_;
     std::vector<Aabb> boxes_;
+    BroadPhase broadPhase_;
     std::vector<std::pair<int, int>> pairs_;
     std::vector<char> pairHasContact_;  // per candidate pair: has a soft contact this step
     std::vector<ContactConstraint> contacts_, previous_;
