@@ -26,6 +26,7 @@ add_library(impulse_physics STATIC
   src/physics/motion.cpp
   src/physics/collide.cpp
   src/physics/restitution_impulse.cpp
+  src/physics/restitution_rule.cpp
   src/physics/friction_impulse.cpp
   src/physics/collision_response.cpp
   src/physics/audit.cpp

@@ -4,6 +4,7 @@ add_executable(physics_tests
   main.cpp
   test_seed_exercises.cpp
   test_closed_forms.cpp
+  test_restitution_rule.cpp
   test_collide.cpp
   test_time_of_impact.cpp
   test_events.cpp

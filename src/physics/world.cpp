@@ -33,6 +33,15 @@ Models modelsFor(const std::vector<Body>& bodies, const WorldSettings& settings)
     return m;
 }
 
+double pairRestitution(const WorldSettings& settings, int i, int j) {
+    const auto& own = settings.bodyRestitution;
+    const std::optional<double> e1 = own.empty() ? std::nullopt : own.at(i);
+    const std::optional<double> e2 = own.empty() ? std::nullopt : own.at(j);
+    if (!e1 && !e2) return settings.restitution;
+    return combinedRestitution(e1.value_or(settings.restitution), e2.value_or(settings.restitution),
+                               settings.restitutionRule);
+}
+
 double sceneSize(const std::vector<Body>& bodies) {
     Vec2 lo = Vec2::Constant(kInf), hi = Vec2::Constant(-kInf);
     for (const Body& b : bodies) {
@@ -298,7 +307,7 @@ private:
                 if (!same && shares && speed >= bestSpeed * (1 - 1e-9)) tie = true;
             }
             ResponseSettings rs;
-            rs.restitution = settings_.restitution;
+            rs.restitution = pairRestitution(settings_, bi, bj);
             rs.friction = settings_.friction;
             rs.models = result_.models;
             // A rebound that would not rise above the touching tolerance is resting contact.
@@ -313,7 +322,7 @@ private:
                     const double w = bodies_[mover].angularVelocity;
                     press += w * w * r.dot(*face);
                 }
-                const double rebound = settings_.restitution * bestSpeed;
+                const double rebound = rs.restitution * bestSpeed;
                 rs.restingContact = press > 0 && rebound * rebound / (2.0 * press) <= toi_.tolerance;
             }
             CollisionRecord rec = resolveCollision(bodies_[bi], bodies_[bj], best, rs);

@@ -9,13 +9,19 @@
 #include "body.hpp"
 #include "models.hpp"
 #include "motion.hpp"
+#include "restitution_rule.hpp"
 #include "trace.hpp"
 
 namespace impulse {
 
 struct WorldSettings {
     Vec2 gravity = Vec2::Zero();     // m/s^2, acts on every moving body
-    double restitution = 1.0;        // e of every collision
+    double restitution = 1.0;        // e of a collision between bodies without their own e
+    // Each body's own e, in the order of the bodies (empty, or nullopt for a body: it has none).
+    // A collision in which either body has its own e takes restitutionRule applied to the two
+    // bodies' values, `restitution` standing in for a body without one.
+    std::vector<std::optional<double>> bodyRestitution;
+    RestitutionRule restitutionRule = RestitutionRule::Max;
     double friction = 0.0;           // Coulomb mu; 0 = frictionless (the friction code never runs)
     std::optional<double> duration;  // s; without it the run stops after the first collision
     int maxEvents = 100000;          // guard against a scene that never settles
@@ -56,6 +62,9 @@ struct SimulationResult {
 
 // Which models the scene needs (see models.hpp).
 Models modelsFor(const std::vector<Body>& bodies, const WorldSettings& settings);
+
+// The e of a collision between bodies i and j under these settings.
+double pairRestitution(const WorldSettings& settings, int i, int j);
 
 // Diameter of the box that holds every body (at least 1e-300): the scale of the tolerances.
 double sceneSize(const std::vector<Body>& bodies);

@@ -67,7 +67,11 @@ Box2DScene::Box2DScene(const Lesson& lesson, const Box2DSettings& s) : settings_
         // Box2D takes a density; the same mass (and so the same m r^2/2 and m (w^2+h^2)/12).
         fd.density = b.isStatic ? 0.0f : float(b.mass / area);
         fd.friction = float(lesson.settings.friction);
-        fd.restitution = float(lesson.settings.restitution);
+        // A body's own e where it sets one: Box2D mixes two fixtures' values by max, impulse's
+        // default restitution_rule, so the pairs agree unless the lesson picks another rule.
+        const size_t index = world_->bodies.size();
+        const auto& own = lesson.settings.bodyRestitution;
+        fd.restitution = float(index < own.size() && own[index] ? *own[index] : lesson.settings.restitution);
         fd.restitutionThreshold = float(s.restitutionThreshold);
         body->CreateFixture(&fd);
         world_->bodies.push_back(body);

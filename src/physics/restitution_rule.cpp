@@ -1,0 +1,17 @@
+#include "restitution_rule.hpp"
+
+#include <algorithm>
+
+namespace impulse {
+
+double combinedRestitution(double e1, double e2, RestitutionRule rule) {
+    switch (rule) {
+        case RestitutionRule::Min: return std::min(e1, e2);
+        case RestitutionRule::Max: return std::max(e1, e2);
+        case RestitutionRule::Mean: return 0.5 * (e1 + e2);
+        case RestitutionRule::Product: return e1 * e2;
+    }
+    return std::max(e1, e2);
+}
+
+}  // namespace impulse
