@@ -43,6 +43,7 @@ target_link_libraries(impulse_physics PUBLIC Eigen3::Eigen)
 add_library(impulse_lesson STATIC
   src/lesson/lesson_error.cpp
   src/lesson/suggest.cpp
+  src/lesson/placement.cpp
   src/lesson/lesson_loader.cpp
   src/lesson/bundled_lessons.cpp)
 target_link_libraries(impulse_lesson PUBLIC impulse_physics tomlplusplus::tomlplusplus)

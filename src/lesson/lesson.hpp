@@ -24,6 +24,18 @@ struct LessonRender {
     std::vector<std::string> show, hide;      // overlay names
 };
 
+// The lesson's [solver] table: which solver runs the lesson and how (every key optional). Plain
+// data, read and checked here; the solvers that act on it live elsewhere.
+struct LessonSolver {
+    std::string mode = "auto";              // "exact" | "stepped" | "auto"
+    std::optional<double> rate;             // Hz, time steps per second (> 0, <= 1e6)
+    std::optional<int> substeps;            // 1..1000 per step
+    std::optional<int> iterations;          // 1..1000 velocity iterations
+    std::optional<std::string> integrator;  // "symplectic-euler" | "ballistic"
+    std::optional<bool> warmStart;
+    std::optional<bool> continuous;
+};
+
 // Overlay names `show` and `hide` accept (checked by the loader, with suggestions).
 const std::vector<std::string>& lessonOverlayNames();
 
@@ -32,17 +44,24 @@ struct Lesson {
     std::string title;
     std::string question;             // may be empty
     bool restitutionGiven = false;    // false: the default e = 1 applies
+    bool restitutionRuleGiven = false;  // false: the default rule (max) applies
+    // Each body's own `restitution`, where it sets one (also in settings.bodyRestitution, which
+    // is left empty when no body sets one).
+    std::vector<std::optional<double>> ownRestitution;
     WorldSettings settings;           // gravity, restitution, friction, duration
     std::vector<std::string> names;   // one per body, unique
     std::vector<Body> bodies;         // SI units, radians
     std::vector<SourceLocation> bodyLocations;  // the [[body]] header of each
     SourceLocation durationAt;        // where `duration` is set (line 0 if it is not)
     LessonRender render;
+    LessonSolver solver;
 };
 
 // Reads and checks a lesson file. Throws LessonError, naming file, line, column and key, for
 // anything wrong: TOML syntax, missing or unknown keys, wrong types or lengths, NaN or infinite
-// numbers, impossible values, duplicate names, and bodies that overlap at the start.
+// numbers, impossible values, duplicate names, and bodies that overlap at the start. Every
+// problem of the file is reported at once (a LessonErrors when there are several); a TOML
+// syntax error stops the reading, so it comes alone.
 Lesson loadLesson(const std::string& path);
 
 // The same, from text in memory (`path` is used in messages only).
@@ -56,5 +75,17 @@ SimulationResult solveLesson(const Lesson& lesson);
 const std::vector<std::string>& lessonTopLevelKeys();
 const std::vector<std::string>& lessonBodyKeys();
 const std::vector<std::string>& lessonRenderKeys();
+const std::vector<std::string>& lessonSolverKeys();
+const std::vector<std::string>& lessonTouchingKeys();  // inside a body's `touching = { ... }`
+const std::vector<std::string>& lessonContactKeys();   // inside a body's `contact = { ... }`
+// The keys a [template.NAME] table may hold: the body keys but `name` and `like`.
+const std::vector<std::string>& lessonTemplateKeys();
+
+// The allowed strings of the keys that take one of a few words.
+const std::vector<std::string>& lessonShapeNames();
+const std::vector<std::string>& lessonFaceNames();
+const std::vector<std::string>& lessonRestitutionRules();
+const std::vector<std::string>& lessonSolverModes();
+const std::vector<std::string>& lessonIntegrators();
 
 }  // namespace impulse

@@ -1,8 +1,9 @@
-// An error in a lesson file, located by file, line, column and key path.
+// Errors in a lesson file, located by file, line, column and key path.
 #pragma once
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace impulse {
 
@@ -21,11 +22,56 @@ public:
     const std::string& key() const { return key_; }
     const std::string& message() const { return message_; }
 
+protected:
+    // For LessonErrors: what() is `text`, the accessors describe `first`.
+    LessonError(const LessonError& first, const std::string& text);
+
 private:
     std::string file_;
     SourceLocation where_;
     std::string key_;
     std::string message_;
+};
+
+// Every problem found in one file, thrown as one exception so an author fixes them all in one
+// go. A LessonError itself (its accessors give the first problem, in file order), so code that
+// reports one error keeps working; what() lists all of them, one "file:line:col: error: ..."
+// line each.
+class LessonErrors : public LessonError {
+public:
+    explicit LessonErrors(std::vector<LessonError> errors);  // at least one
+    const std::vector<LessonError>& errors() const { return errors_; }
+
+private:
+    std::vector<LessonError> errors_;
+};
+
+// Collects the problems of one file while the loader goes on reading it.
+class Diagnostics {
+public:
+    void add(const LessonError& e) { errors_.push_back(e); }
+    bool empty() const { return errors_.empty(); }
+    size_t size() const { return errors_.size(); }
+    // Throws the collected problems (a plain LessonError when there is only one).
+    void throwIfAny() const;
+
+    // Runs `step`; a LessonError it throws is recorded instead. Returns whether it succeeded, so
+    // a check that depends on it can be skipped (one mistake, one message: no knock-on errors).
+    template <class F>
+    bool attempt(F&& step) {
+        try {
+            step();
+            return true;
+        } catch (const LessonErrors& many) {
+            for (const auto& e : many.errors()) add(e);
+        } catch (const LessonError& e) {
+            add(e);
+        }
+        return false;
+    }
+
+private:
+    std::vector<LessonError> errors_;
 };
 
 }  // namespace impulse

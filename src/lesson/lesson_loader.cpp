@@ -1,27 +1,45 @@
-// Lesson files: TOML in, a checked physics scene out. Every error names file, line and key.
+// Lesson files: TOML in, a checked physics scene out. Every error names file, line and key, and
+// every problem of a file is reported at once: each key is checked on its own (Diagnostics::
+// attempt), and a check that depends on another key is skipped when that key is wrong, so one
+// mistake gives one message.
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <toml++/toml.h>
 
 #include "lesson.hpp"
 #include "physics/collide.hpp"
+#include "placement.hpp"
 #include "suggest.hpp"
 
 namespace impulse {
 
 const std::vector<std::string>& lessonTopLevelKeys() {
-    static const std::vector<std::string> keys = {"title",    "question", "restitution", "gravity",
-                                                  "friction", "duration", "body",        "render"};
+    static const std::vector<std::string> keys = {"title",    "question", "restitution", "restitution_rule",
+                                                  "gravity",  "friction", "duration",    "body",
+                                                  "template", "render",   "solver"};
     return keys;
 }
 
 const std::vector<std::string>& lessonBodyKeys() {
-    static const std::vector<std::string> keys = {"name",     "shape", "radius", "size",     "mass",
-                                                  "static",   "position", "angle", "velocity", "angular_velocity"};
+    static const std::vector<std::string> keys = {
+        "name",     "like",    "shape",    "radius",    "size",     "mass",  "static",
+        "restitution", "position", "touching", "contact", "angle", "velocity", "speed",
+        "direction", "angular_velocity"};
+    return keys;
+}
+
+const std::vector<std::string>& lessonTemplateKeys() {
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> k;
+        for (const auto& key : lessonBodyKeys())
+            if (key != "name" && key != "like") k.push_back(key);
+        return k;
+    }();
     return keys;
 }
 
@@ -31,9 +49,50 @@ const std::vector<std::string>& lessonRenderKeys() {
     return keys;
 }
 
+const std::vector<std::string>& lessonSolverKeys() {
+    static const std::vector<std::string> keys = {"mode",       "rate",      "substeps",  "iterations",
+                                                  "integrator", "warm_start", "continuous"};
+    return keys;
+}
+
+const std::vector<std::string>& lessonTouchingKeys() {
+    static const std::vector<std::string> keys = {"body", "angle"};
+    return keys;
+}
+
+const std::vector<std::string>& lessonContactKeys() {
+    static const std::vector<std::string> keys = {"body", "face", "at"};
+    return keys;
+}
+
 const std::vector<std::string>& lessonOverlayNames() {
     static const std::vector<std::string> names = {"velocity", "momentum",       "spin",   "contact", "normal",
                                                    "impulse",  "centre_of_mass", "labels", "time",    "energy"};
+    return names;
+}
+
+const std::vector<std::string>& lessonShapeNames() {
+    static const std::vector<std::string> names = {"circle", "box"};
+    return names;
+}
+
+const std::vector<std::string>& lessonFaceNames() {
+    static const std::vector<std::string> names = {"right", "left", "top", "bottom"};
+    return names;
+}
+
+const std::vector<std::string>& lessonRestitutionRules() {
+    static const std::vector<std::string> names = {"min", "max", "mean", "product"};
+    return names;
+}
+
+const std::vector<std::string>& lessonSolverModes() {
+    static const std::vector<std::string> names = {"exact", "stepped", "auto"};
+    return names;
+}
+
+const std::vector<std::string>& lessonIntegrators() {
+    static const std::vector<std::string> names = {"symplectic-euler", "ballistic"};
     return names;
 }
 
@@ -74,31 +133,69 @@ SourceLocation where(const toml::node& n) {
     return {int(n.source().begin.line), int(n.source().begin.column)};
 }
 
-// Reads the keys of one TOML table, each checked for type and value, with errors in place.
+bool isOneOf(const std::string& word, const std::vector<std::string>& words) {
+    return std::find(words.begin(), words.end(), word) != words.end();
+}
+
+// '"a", "b" or "c"'
+std::string listed(const std::vector<std::string>& words) {
+    std::string s;
+    for (size_t k = 0; k < words.size(); ++k)
+        s += (k == 0 ? "" : k + 1 == words.size() ? " or " : ", ") + ("\"" + words[k] + "\"");
+    return s;
+}
+
+// A body template, [template.NAME]: keys a body inherits with `like = "NAME"`.
+struct Template {
+    const toml::table* table = nullptr;
+    SourceLocation at;
+};
+
+// Reads the keys of one TOML table, each checked for type and value, with errors in place. A
+// body that is `like` a template reads a key from the template when it does not set it itself;
+// an error in such a key points at the template's line and says it was inherited.
 class TableReader {
 public:
-    TableReader(const std::string& file, const toml::table& table, std::string prefix, std::string owner)
-        : file_(file), table_(table), prefix_(std::move(prefix)), owner_(std::move(owner)) {}
+    TableReader(const std::string& file, const toml::table& table, std::string prefix, std::string owner,
+                Diagnostics& diags, const toml::table* inherited = nullptr, std::string inheritedFrom = "")
+        : file_(file),
+          table_(table),
+          prefix_(std::move(prefix)),
+          owner_(std::move(owner)),
+          diags_(diags),
+          inherited_(inherited),
+          inheritedFrom_(std::move(inheritedFrom)) {}
 
     [[noreturn]] void fail(const toml::node* at, const std::string& key, const std::string& message) const {
         const SourceLocation loc = at ? where(*at) : where(table_);
-        throw LessonError(file_, loc, prefix_ + key, message + owner_);
+        std::string note = owner_;
+        if (at && inherited_ && !table_.get(key) && inherited_->get(key)) {
+            note = owner_.empty() ? " (inherited from " + inheritedFrom_ + ")"
+                                  : owner_.substr(0, owner_.size() - 1) + ", inherited from " + inheritedFrom_ + ")";
+        }
+        throw LessonError(file_, loc, prefix_ + key, message + note);
     }
 
-    const toml::node* node(const std::string& key) const { return table_.get(key); }
+    const toml::node* node(const std::string& key) const {
+        if (const toml::node* n = table_.get(key)) return n;
+        return inherited_ ? inherited_->get(key) : nullptr;
+    }
 
+    // Every unknown key is a problem of its own; all are recorded.
     void rejectUnknownKeys(const std::vector<std::string>& known, const std::string& what) const {
         for (auto&& [k, v] : table_) {
             const std::string key(k.str());
-            if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-            std::string msg = "unknown key '" + key + "' in " + what;
-            if (auto s = closestMatch(key, known)) msg += "; did you mean '" + *s + "'?";
-            else {
-                msg += " (known keys:";
-                for (const auto& kk : known) msg += " " + kk;
-                msg += ")";
-            }
-            fail(&v, key, msg);
+            if (isOneOf(key, known)) continue;
+            diags_.attempt([&] {
+                std::string msg = "unknown key '" + key + "' in " + what;
+                if (auto s = closestMatch(key, known)) msg += "; did you mean '" + *s + "'?";
+                else {
+                    msg += " (known keys:";
+                    for (const auto& kk : known) msg += " " + kk;
+                    msg += ")";
+                }
+                fail(&v, key, msg);
+            });
         }
     }
 
@@ -107,6 +204,18 @@ public:
         if (!n) return std::nullopt;
         if (!n->is_string()) fail(n, key, "expected a string in quotes, found " + typeName(*n));
         return std::string(*n->value<std::string_view>());
+    }
+
+    // One of a few words, with a suggestion for a misspelt one.
+    std::optional<std::string> choice(const std::string& key, const std::vector<std::string>& allowed,
+                                      const std::string& what) const {
+        const auto word = text(key);
+        if (word && !isOneOf(*word, allowed)) {
+            std::string msg = "unknown " + what + " \"" + *word + "\" (use " + listed(allowed) + ")";
+            if (auto s = closestMatch(*word, allowed)) msg += "; did you mean \"" + *s + "\"?";
+            fail(node(key), key, msg);
+        }
+        return word;
     }
 
     std::optional<bool> flag(const std::string& key) const {
@@ -129,6 +238,18 @@ public:
         return numberAt(*n, key, unit.empty() ? "" : " (" + unit + ")");
     }
 
+    // A whole number in [lo, hi] (TOML integers only: 2.0 is a number of another kind).
+    std::optional<int> integer(const std::string& key, int lo, int hi) const {
+        const toml::node* n = node(key);
+        if (!n) return std::nullopt;
+        if (!n->is_integer()) fail(n, key, "expected a whole number (e.g. 4), found " + typeName(*n));
+        const int64_t x = *n->value<int64_t>();
+        if (x < lo || x > hi)
+            fail(n, key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", found " +
+                             std::to_string(x));
+        return int(x);
+    }
+
     // A pair [x, y] of finite numbers.
     std::optional<Vec2> pair(const std::string& key, const std::string& shape) const {
         const toml::node* n = node(key);
@@ -140,13 +261,32 @@ public:
         return Vec2(numberAt(*arr->get(0), key, ""), numberAt(*arr->get(1), key, ""));
     }
 
+    // An inline table such as `touching = { body = "ball 1", angle = 30 }`, read by its own
+    // reader (key paths "body[2].touching.angle").
+    TableReader inlineTable(const std::string& key, const std::vector<std::string>& known,
+                            const std::string& example) const {
+        const toml::node* n = node(key);
+        const toml::table* t = n ? n->as_table() : nullptr;
+        if (!t) fail(n, key, "expected a table such as " + example + ", found " + typeName(*n));
+        const bool own = table_.get(key) != nullptr;
+        TableReader r(file_, *t, prefix_ + key + ".", owner_, diags_);
+        if (!own) r.owner_ = owner_.empty() ? " (inherited from " + inheritedFrom_ + ")"
+                                            : owner_.substr(0, owner_.size() - 1) + ", inherited from " + inheritedFrom_ + ")";
+        r.rejectUnknownKeys(known, "'" + key + "'");
+        return r;
+    }
+
     const toml::table& table() const { return table_; }
+    Diagnostics& diags() const { return diags_; }
 
 private:
     const std::string& file_;
     const toml::table& table_;
     std::string prefix_;
     std::string owner_;  // appended to messages, e.g. ' (body "ball 1")'
+    Diagnostics& diags_;
+    const toml::table* inherited_;  // the template this table is `like`, if any
+    std::string inheritedFrom_;     // e.g. '[template.ball] at line 4'
 };
 
 std::string readFile(const std::string& path) {
@@ -160,26 +300,23 @@ std::string readFile(const std::string& path) {
     return s.str();
 }
 
-struct BodyEntry {
-    std::string name;
-    Body body;
-    SourceLocation at;
-    const toml::node* positionNode;
+// The bodies read so far, for `touching` and `contact` (which place a body next to an earlier one).
+struct EarlierBodies {
+    std::vector<std::string> names;          // every [[body]] so far, read or not
+    std::vector<std::optional<Body>> bodies;  // nullopt: that body has errors (reported already)
 };
 
-BodyEntry readBody(const std::string& file, const toml::table& t, int index) {
-    const std::string prefix = "body[" + std::to_string(index) + "].";
-    TableReader pre(file, t, prefix, "");
-    const auto name = pre.text("name");
-    const std::string owner = name && !name->empty() ? " (body \"" + *name + "\")" : "";
-    TableReader r(file, t, prefix, owner);
-    r.rejectUnknownKeys(lessonBodyKeys(), "[[body]]");
-    if (!name) r.fail(nullptr, "name", "missing required key 'name' (each body needs a unique name)");
-    if (name->empty()) r.fail(r.node("name"), "name", "must not be empty");
+struct BodyEntry {
+    std::string name;
+    std::optional<Body> body;  // nullopt: the body has errors
+    std::optional<double> restitution;
+    SourceLocation at;
+    const toml::node* positionNode = nullptr;  // position, touching or contact: where it was placed
+};
 
+std::optional<Shape> readShape(const TableReader& r) {
     const auto shapeName = r.text("shape");
     if (!shapeName) r.fail(nullptr, "shape", "missing required key 'shape' (\"circle\" or \"box\")");
-    Shape shape;
     if (*shapeName == "circle") {
         if (r.node("size")) r.fail(r.node("size"), "size", "'size' is for boxes; a circle takes 'radius'");
         const auto radius = r.number("radius", "m");
@@ -187,8 +324,9 @@ BodyEntry readBody(const std::string& file, const toml::table& t, int index) {
         if (*radius <= 0) r.fail(r.node("radius"), "radius", "must be greater than 0 m, found " + show(*radius));
         if (*radius < kMinLength || *radius > kMaxLength)
             r.fail(r.node("radius"), "radius", "must be " + rangeText(kMinLength, kMaxLength, "m") + ", found " + show(*radius));
-        shape = Circle{*radius};
-    } else if (*shapeName == "box") {
+        return Circle{*radius};
+    }
+    if (*shapeName == "box") {
         if (r.node("radius")) r.fail(r.node("radius"), "radius", "'radius' is for circles; a box takes 'size'");
         const auto size = r.pair("size", "[width, height] in m");
         if (!size) r.fail(nullptr, "size", "missing required key 'size' ([width, height] in m) for a box");
@@ -199,84 +337,293 @@ BodyEntry readBody(const std::string& file, const toml::table& t, int index) {
             if (x < kMinLength || x > kMaxLength)
                 r.fail(r.node("size"), "size", "width and height must be " + rangeText(kMinLength, kMaxLength, "m") +
                                                    ", found " + show(x));
-        shape = Box{size->x(), size->y()};
-    } else {
-        std::string msg = "unknown shape \"" + *shapeName + "\" (use \"circle\" or \"box\")";
-        if (auto s = closestMatch(*shapeName, {"circle", "box"})) msg += "; did you mean \"" + *s + "\"?";
-        r.fail(r.node("shape"), "shape", msg);
+        return Box{size->x(), size->y()};
     }
+    std::string msg = "unknown shape \"" + *shapeName + "\" (use \"circle\" or \"box\")";
+    if (auto s = closestMatch(*shapeName, lessonShapeNames())) msg += "; did you mean \"" + *s + "\"?";
+    r.fail(r.node("shape"), "shape", msg);
+}
 
-    const bool isStatic = r.flag("static").value_or(false);
-    const auto position = r.pair("position", "[x, y] in m");
-    if (!position) r.fail(nullptr, "position", "missing required key 'position' ([x, y] in m, the centre of mass)");
-    const double angle = r.number("angle", "degrees").value_or(0.0) * kDegree;
-    const auto velocity = r.pair("velocity", "[vx, vy] in m/s");
-    const auto spin = r.number("angular_velocity", "rad/s");
-    if (position->norm() > kMaxPosition)
-        r.fail(r.node("position"), "position", "must be within " + show(kMaxPosition) + " m of the origin");
-    if (velocity && velocity->norm() > kMaxSpeed)
-        r.fail(r.node("velocity"), "velocity", "must be at most " + show(kMaxSpeed) + " m/s");
-    if (spin && std::abs(*spin) > kMaxSpeed)
-        r.fail(r.node("angular_velocity"), "angular_velocity", "must be at most " + show(kMaxSpeed) + " rad/s");
-    const auto mass = r.number("mass", "kg");
+// velocity = [vx, vy], or speed and direction (degrees counter-clockwise from +x).
+std::optional<Vec2> readVelocity(const TableReader& r) {
+    const toml::node* speedNode = r.node("speed");
+    const toml::node* directionNode = r.node("direction");
+    if (r.node("velocity") && (speedNode || directionNode)) {
+        const std::string other = speedNode ? "speed" : "direction";
+        r.fail(r.node(other), other,
+               "give either 'velocity' = [vx, vy] or 'speed' and 'direction', not both ('velocity' is set too)");
+    }
+    if (!speedNode && !directionNode) {
+        const auto v = r.pair("velocity", "[vx, vy] in m/s");
+        if (v && v->norm() > kMaxSpeed) r.fail(r.node("velocity"), "velocity", "must be at most " + show(kMaxSpeed) + " m/s");
+        return v;
+    }
+    if (!speedNode) r.fail(nullptr, "speed", "missing 'speed' (m/s): 'direction' gives only the direction of the velocity");
+    if (!directionNode)
+        r.fail(nullptr, "direction", "missing 'direction' (degrees counter-clockwise from +x) to go with 'speed'");
+    const double speed = *r.number("speed", "m/s");
+    const double direction = *r.number("direction", "degrees");
+    if (speed < 0)
+        r.fail(speedNode, "speed", "must be 0 or more m/s, found " + show(speed) + " (turn 'direction' by 180 instead)");
+    if (speed > kMaxSpeed) r.fail(speedNode, "speed", "must be at most " + show(kMaxSpeed) + " m/s, found " + show(speed));
+    return speed * Vec2(std::cos(direction * kDegree), std::sin(direction * kDegree));
+}
 
-    BodyEntry e{*name, {}, where(t), r.node("position")};
-    if (isStatic) {
-        if (mass) r.fail(r.node("mass"), "mass", "a static body has infinite mass: remove 'mass' or set static = false");
-        if (velocity && *velocity != Vec2::Zero())
-            r.fail(r.node("velocity"), "velocity", "a static body never moves: remove 'velocity' or set static = false");
-        if (spin && *spin != 0)
+// The body that `touching` or `contact` names: an earlier [[body]].
+const Body* namedEarlierBody(const TableReader& r, const std::string& key, const EarlierBodies& earlier,
+                             bool& hasErrors) {
+    const auto name = r.text("body");
+    if (!name) r.fail(nullptr, "body", "missing 'body': the name of the body to place this one against");
+    const auto& names = earlier.names;
+    const auto it = std::find(names.begin(), names.end(), *name);
+    if (it == names.end()) {
+        std::string msg = "no body named \"" + *name + "\" before this one (" + key +
+                          " places a body against one listed earlier)";
+        if (auto s = closestMatch(*name, names)) msg += "; did you mean \"" + *s + "\"?";
+        r.fail(r.node("body"), "body", msg);
+    }
+    const auto& body = earlier.bodies[it - names.begin()];
+    hasErrors = !body;
+    return body ? &*body : nullptr;
+}
+
+// position = [x, y], or touching = { body, angle }, or contact = { body, face, at }. Returns
+// nullopt without an error when the named body has errors of its own.
+std::optional<Vec2> readPlacement(const TableReader& r, const Shape& shape, double angle, const EarlierBodies& earlier) {
+    std::vector<std::string> given;
+    for (const char* key : {"position", "touching", "contact"})
+        if (r.node(key)) given.push_back(key);
+    if (given.empty())
+        r.fail(nullptr, "position",
+               "missing required key 'position' ([x, y] in m, the centre of mass; or place the body with "
+               "'touching' or 'contact')");
+    if (given.size() > 1)
+        r.fail(r.node(given[1]), given[1],
+               "give only one of 'position', 'touching' and 'contact' ('" + given[0] + "' is set too)");
+    if (given[0] == "position") {
+        const auto position = r.pair("position", "[x, y] in m");
+        if (position->norm() > kMaxPosition)
+            r.fail(r.node("position"), "position", "must be within " + show(kMaxPosition) + " m of the origin");
+        return position;
+    }
+    bool hasErrors = false;
+    if (given[0] == "touching") {
+        const TableReader t = r.inlineTable("touching", lessonTouchingKeys(), "{ body = \"ball 1\", angle = 30 }");
+        const Body* anchor = namedEarlierBody(t, "touching", earlier, hasErrors);
+        const auto degrees = t.number("angle", "degrees");
+        if (!degrees)
+            t.fail(nullptr, "angle",
+                   "missing 'angle' (degrees): the direction of the line of centres from the named body to this one");
+        if (hasErrors) return std::nullopt;
+        const double a = *degrees * kDegree;
+        return touchingPosition(*anchor, shape, angle, Vec2(std::cos(a), std::sin(a)));
+    }
+    const TableReader c = r.inlineTable("contact", lessonContactKeys(), "{ body = \"box 1\", face = \"right\", at = 0.25 }");
+    const Body* anchor = namedEarlierBody(c, "contact", earlier, hasErrors);
+    const auto face = c.choice("face", lessonFaceNames(), "face");
+    if (!face) c.fail(nullptr, "face", "missing 'face': " + listed(lessonFaceNames()) + ", of the named box");
+    const double at = c.number("at").value_or(0.5);
+    if (!(at >= 0 && at <= 1))
+        c.fail(c.node("at"), "at", "must be between 0 and 1 (the fraction along the face), found " + show(at));
+    if (hasErrors) return std::nullopt;
+    if (!isBox(anchor->shape))
+        c.fail(c.node("body"), "body",
+               "'contact' places a body on a face of a box, and \"" + *c.text("body") +
+                   "\" is a circle; use touching = { body = ..., angle = ... } for a circle");
+    return faceContactPosition(*anchor, *boxFaceNamed(*face), at, shape, angle);
+}
+
+BodyEntry readBody(const std::string& file, const toml::table& t, int index, Diagnostics& diags,
+                   const std::map<std::string, Template>& templates, const EarlierBodies& earlier) {
+    const std::string prefix = "body[" + std::to_string(index) + "].";
+    BodyEntry e;
+    e.at = where(t);
+    TableReader pre(file, t, prefix, "", diags);
+    std::optional<std::string> name;
+    const bool nameOk = diags.attempt([&] { name = pre.text("name"); });
+    const std::string owner = name && !name->empty() ? " (body \"" + *name + "\")" : "";
+
+    // like = "NAME": the template's keys are the defaults of this body's.
+    const toml::table* inherited = nullptr;
+    std::string inheritedFrom;
+    bool ok = nameOk;
+    const bool likeOk = diags.attempt([&] {
+        const TableReader own(file, t, prefix, owner, diags);
+        const auto like = own.text("like");
+        if (!like) return;
+        const auto found = templates.find(*like);
+        if (found == templates.end()) {
+            std::vector<std::string> names;
+            for (const auto& [n, tmpl] : templates) names.push_back(n);
+            std::string msg = "no template named \"" + *like + "\"";
+            if (auto s = closestMatch(*like, names)) msg += "; did you mean \"" + *s + "\"?";
+            else if (names.empty()) msg += " (define one with a [template." + *like + "] table)";
+            own.fail(own.node("like"), "like", msg);
+        }
+        inherited = found->second.table;
+        inheritedFrom = "[template." + *like + "] at line " + std::to_string(found->second.at.line);
+    });
+
+    TableReader r(file, t, prefix, owner, diags, inherited, inheritedFrom);
+    r.rejectUnknownKeys(lessonBodyKeys(), "[[body]]");
+    if (!likeOk) return e;  // without its template, every key it would give would be missing
+    if (nameOk) ok &= diags.attempt([&] {
+        if (!name) r.fail(nullptr, "name", "missing required key 'name' (each body needs a unique name)");
+        if (name->empty()) r.fail(r.node("name"), "name", "must not be empty");
+        e.name = *name;
+    });
+
+    std::optional<Shape> shape;
+    bool isStatic = false;
+    double angle = 0;
+    std::optional<Vec2> velocity;
+    std::optional<double> spin, mass;
+    const bool shapeOk = diags.attempt([&] { shape = readShape(r); });
+    const bool staticOk = diags.attempt([&] { isStatic = r.flag("static").value_or(false); });
+    const bool angleOk = diags.attempt([&] { angle = r.number("angle", "degrees").value_or(0.0) * kDegree; });
+    ok &= shapeOk && staticOk && angleOk;
+    ok &= diags.attempt([&] {
+        e.restitution = r.number("restitution");
+        if (e.restitution && (*e.restitution < 0 || *e.restitution > 1))
+            r.fail(r.node("restitution"), "restitution", "must be between 0 and 1, found " + show(*e.restitution));
+    });
+    ok &= diags.attempt([&] {
+        velocity = readVelocity(r);
+        if (staticOk && isStatic && velocity && *velocity != Vec2::Zero()) {
+            const std::string key = r.node("velocity") ? "velocity" : "speed";
+            r.fail(r.node(key), key, "a static body never moves: remove '" + key + "' or set static = false");
+        }
+    });
+    ok &= diags.attempt([&] {
+        spin = r.number("angular_velocity", "rad/s");
+        if (spin && std::abs(*spin) > kMaxSpeed)
+            r.fail(r.node("angular_velocity"), "angular_velocity", "must be at most " + show(kMaxSpeed) + " rad/s");
+        if (staticOk && isStatic && spin && *spin != 0)
             r.fail(r.node("angular_velocity"), "angular_velocity", "a static body never moves: remove 'angular_velocity'");
-        e.body = makeStaticBody(shape, *position, angle);
-    } else {
+    });
+    ok &= diags.attempt([&] {
+        mass = r.number("mass", "kg");
+        if (!staticOk) return;
+        if (isStatic) {
+            if (mass) r.fail(r.node("mass"), "mass", "a static body has infinite mass: remove 'mass' or set static = false");
+            return;
+        }
         if (!mass) r.fail(nullptr, "mass", "missing required key 'mass' (kg); or set static = true for a wall or floor");
         if (*mass <= 0) r.fail(r.node("mass"), "mass", "must be greater than 0 kg, found " + show(*mass));
         if (*mass < kMinMass || *mass > kMaxMass)
             r.fail(r.node("mass"), "mass", "must be " + rangeText(kMinMass, kMaxMass, "kg") + ", found " + show(*mass));
-        e.body = makeDynamicBody(shape, *mass, *position, angle, velocity.value_or(Vec2::Zero()), spin.value_or(0.0));
+    });
+    std::optional<Vec2> position;
+    if (shapeOk && angleOk) {
+        ok &= diags.attempt([&] {
+            position = readPlacement(r, *shape, angle, earlier);
+            for (const char* key : {"position", "touching", "contact"})
+                if (r.node(key)) e.positionNode = r.node(key);
+        });
+        ok &= position.has_value();  // nullopt without an error: the named body has errors
     }
+    if (!ok) return e;
+    e.body = isStatic ? makeStaticBody(*shape, *position, angle)
+                      : makeDynamicBody(*shape, *mass, *position, angle, velocity.value_or(Vec2::Zero()), spin.value_or(0.0));
     return e;
 }
 
-LessonRender readRender(const std::string& file, const toml::table& t) {
-    TableReader r(file, t, "render.", "");
+LessonRender readRender(const TableReader& r) {
+    Diagnostics& d = r.diags();
     r.rejectUnknownKeys(lessonRenderKeys(), "[render]");
     LessonRender out;
-    out.from = r.number("from", "s");
-    out.to = r.number("to", "s");
-    if (out.from && out.to && !(*out.to > *out.from))
-        r.fail(r.node("to"), "to", "must be after 'from' (" + show(*out.from) + " s), found " + show(*out.to));
-    if ((out.fps = r.number("fps")) && !(*out.fps > 0 && *out.fps <= 1000))
-        r.fail(r.node("fps"), "fps", "must be greater than 0 and at most 1000, found " + show(*out.fps));
-    if ((out.slowMotion = r.number("slow_motion")) && !(*out.slowMotion >= 1 && *out.slowMotion <= 1000))
-        r.fail(r.node("slow_motion"), "slow_motion", "must be between 1 (normal speed) and 1000, found " + show(*out.slowMotion));
-    if ((out.slowWindow = r.number("slow_window", "s")) && !(*out.slowWindow > 0))
-        r.fail(r.node("slow_window"), "slow_window", "must be greater than 0 s, found " + show(*out.slowWindow));
-    if (const toml::node* n = r.node("camera")) {
+    d.attempt([&] { out.from = r.number("from", "s"); });
+    d.attempt([&] {
+        out.to = r.number("to", "s");
+        if (out.from && out.to && !(*out.to > *out.from))
+            r.fail(r.node("to"), "to", "must be after 'from' (" + show(*out.from) + " s), found " + show(*out.to));
+    });
+    d.attempt([&] {
+        if ((out.fps = r.number("fps")) && !(*out.fps > 0 && *out.fps <= 1000))
+            r.fail(r.node("fps"), "fps", "must be greater than 0 and at most 1000, found " + show(*out.fps));
+    });
+    d.attempt([&] {
+        if ((out.slowMotion = r.number("slow_motion")) && !(*out.slowMotion >= 1 && *out.slowMotion <= 1000))
+            r.fail(r.node("slow_motion"), "slow_motion",
+                   "must be between 1 (normal speed) and 1000, found " + show(*out.slowMotion));
+    });
+    d.attempt([&] {
+        if ((out.slowWindow = r.number("slow_window", "s")) && !(*out.slowWindow > 0))
+            r.fail(r.node("slow_window"), "slow_window", "must be greater than 0 s, found " + show(*out.slowWindow));
+    });
+    d.attempt([&] {
+        const toml::node* n = r.node("camera");
+        if (!n) return;
         const toml::array* a = n->as_array();
         if (!a || a->size() != 4) r.fail(n, "camera", "expected 4 numbers [xmin, ymin, xmax, ymax] in m");
         std::array<double, 4> c{};
         for (int k = 0; k < 4; ++k) c[k] = r.numberAt(*a->get(k), "camera", "");
         if (!(c[2] > c[0] && c[3] > c[1])) r.fail(n, "camera", "needs xmin < xmax and ymin < ymax");
         out.camera = c;
-    }
-    out.theme = r.text("theme");
+    });
+    d.attempt([&] { out.theme = r.text("theme"); });
     for (const char* key : {"show", "hide"}) {
-        const toml::node* n = r.node(key);
-        if (!n) continue;
-        const toml::array* a = n->as_array();
-        if (!a) r.fail(n, key, "expected a list of overlay names, e.g. [\"momentum\", \"centre_of_mass\"]");
-        for (size_t k = 0; k < a->size(); ++k) {
-            const auto name = a->get(k)->value<std::string>();
-            if (!name) r.fail(a->get(k), key, "expected overlay names in quotes");
-            const auto& names = lessonOverlayNames();
-            if (std::find(names.begin(), names.end(), *name) == names.end()) {
-                std::string msg = "unknown overlay \"" + *name + "\"";
-                if (auto sug = closestMatch(*name, names)) msg += "; did you mean \"" + *sug + "\"?";
-                r.fail(a->get(k), key, msg);
+        d.attempt([&] {
+            const toml::node* n = r.node(key);
+            if (!n) return;
+            const toml::array* a = n->as_array();
+            if (!a) r.fail(n, key, "expected a list of overlay names, e.g. [\"momentum\", \"centre_of_mass\"]");
+            for (size_t k = 0; k < a->size(); ++k) {
+                d.attempt([&] {
+                    const auto name = a->get(k)->value<std::string>();
+                    if (!name) r.fail(a->get(k), key, "expected overlay names in quotes");
+                    const auto& names = lessonOverlayNames();
+                    if (!isOneOf(*name, names)) {
+                        std::string msg = "unknown overlay \"" + *name + "\"";
+                        if (auto sug = closestMatch(*name, names)) msg += "; did you mean \"" + *sug + "\"?";
+                        r.fail(a->get(k), key, msg);
+                    }
+                    (std::string(key) == "show" ? out.show : out.hide).push_back(*name);
+                });
             }
-            (std::string(key) == "show" ? out.show : out.hide).push_back(*name);
+        });
+    }
+    return out;
+}
+
+LessonSolver readSolver(const TableReader& r) {
+    Diagnostics& d = r.diags();
+    r.rejectUnknownKeys(lessonSolverKeys(), "[solver]");
+    LessonSolver out;
+    d.attempt([&] { out.mode = r.choice("mode", lessonSolverModes(), "solver mode").value_or("auto"); });
+    d.attempt([&] {
+        if ((out.rate = r.number("rate", "Hz")) && !(*out.rate > 0 && *out.rate <= 1e6))
+            r.fail(r.node("rate"), "rate", "must be greater than 0 and at most 1e6 Hz, found " + show(*out.rate));
+    });
+    d.attempt([&] { out.substeps = r.integer("substeps", 1, 1000); });
+    d.attempt([&] { out.iterations = r.integer("iterations", 1, 1000); });
+    d.attempt([&] { out.integrator = r.choice("integrator", lessonIntegrators(), "integrator"); });
+    d.attempt([&] { out.warmStart = r.flag("warm_start"); });
+    d.attempt([&] { out.continuous = r.flag("continuous"); });
+    return out;
+}
+
+// [template.NAME] tables: checked for unknown keys here; their values are checked in each body
+// that is `like` them (an error there names the template's line).
+std::map<std::string, Template> readTemplates(const TableReader& top, const toml::node* node) {
+    std::map<std::string, Template> out;
+    if (!node) return out;
+    Diagnostics& d = top.diags();
+    const toml::table* all = node->as_table();
+    if (!all) {
+        d.attempt([&] { top.fail(node, "template", "expected [template.NAME] tables, found " + typeName(*node)); });
+        return out;
+    }
+    for (auto&& [k, v] : *all) {
+        const std::string name(k.str());
+        const toml::table* t = v.as_table();
+        if (!t) {
+            d.attempt([&] {
+                top.fail(&v, "template." + name, "expected a table [template." + name + "] of body keys, found " + typeName(v));
+            });
+            continue;
         }
+        out[name] = Template{t, where(*t)};
     }
     return out;
 }
@@ -294,73 +641,129 @@ Lesson parseLesson(const std::string& text, const std::string& path) {
         throw LessonError(path, {int(b.line), int(b.column)}, "", "TOML syntax: " + std::string(err.description()));
     }
 
-    TableReader top(path, root, "", "");
+    Diagnostics d;
+    TableReader top(path, root, "", "", d);
     top.rejectUnknownKeys(lessonTopLevelKeys(), "the lesson");
     Lesson lesson;
     lesson.path = path;
-    const auto title = top.text("title");
-    if (!title) throw LessonError(path, {1, 1}, "title", "missing required key 'title'");
-    lesson.title = *title;
-    lesson.question = top.text("question").value_or("");
+    d.attempt([&] {
+        const auto title = top.text("title");
+        if (!title) throw LessonError(path, {1, 1}, "title", "missing required key 'title'");
+        lesson.title = *title;
+    });
+    d.attempt([&] { lesson.question = top.text("question").value_or(""); });
+    d.attempt([&] {
+        if (auto e = top.number("restitution")) {
+            if (*e < 0 || *e > 1) top.fail(top.node("restitution"), "restitution", "must be between 0 and 1, found " + show(*e));
+            lesson.settings.restitution = *e;
+            lesson.restitutionGiven = true;
+        }
+    });
+    d.attempt([&] {
+        const auto rule = top.choice("restitution_rule", lessonRestitutionRules(), "restitution rule");
+        if (!rule) return;
+        const RestitutionRule rules[] = {RestitutionRule::Min, RestitutionRule::Max, RestitutionRule::Mean,
+                                         RestitutionRule::Product};
+        const auto& names = lessonRestitutionRules();
+        lesson.settings.restitutionRule = rules[std::find(names.begin(), names.end(), *rule) - names.begin()];
+        lesson.restitutionRuleGiven = true;
+    });
+    d.attempt([&] {
+        if (auto g = top.pair("gravity", "[gx, gy] in m/s^2")) {
+            if (g->norm() > kMaxSpeed) top.fail(top.node("gravity"), "gravity", "must be at most " + show(kMaxSpeed) + " m/s^2");
+            lesson.settings.gravity = *g;
+        }
+    });
+    d.attempt([&] {
+        if (auto mu = top.number("friction")) {
+            if (*mu < 0) top.fail(top.node("friction"), "friction", "must be 0 or more, found " + show(*mu));
+            lesson.settings.friction = *mu;
+        }
+    });
+    d.attempt([&] {
+        if (auto dur = top.number("duration", "s")) {
+            if (*dur <= 0) top.fail(top.node("duration"), "duration", "must be greater than 0 s, found " + show(*dur));
+            lesson.settings.duration = *dur;
+            lesson.durationAt = where(*top.node("duration"));
+        }
+    });
+    for (const auto& [key, what] : {std::pair<std::string, std::string>{"render", "[render]"}, {"solver", "[solver]"}}) {
+        const toml::node* n = root.get(key);
+        if (!n) continue;
+        const toml::table* t = n->as_table();
+        if (!t) {
+            d.attempt([&] { top.fail(n, key, "expected a " + what + " table, found " + typeName(*n)); });
+            continue;
+        }
+        const TableReader r(path, *t, key + ".", "", d);
+        if (key == "render") lesson.render = readRender(r);
+        else lesson.solver = readSolver(r);
+    }
 
-    if (auto e = top.number("restitution")) {
-        if (*e < 0 || *e > 1) top.fail(top.node("restitution"), "restitution", "must be between 0 and 1, found " + show(*e));
-        lesson.settings.restitution = *e;
-        lesson.restitutionGiven = true;
-    }
-    if (auto g = top.pair("gravity", "[gx, gy] in m/s^2")) {
-        if (g->norm() > kMaxSpeed) top.fail(top.node("gravity"), "gravity", "must be at most " + show(kMaxSpeed) + " m/s^2");
-        lesson.settings.gravity = *g;
-    }
-    if (auto mu = top.number("friction")) {
-        if (*mu < 0) top.fail(top.node("friction"), "friction", "must be 0 or more, found " + show(*mu));
-        lesson.settings.friction = *mu;
-    }
-    if (auto d = top.number("duration", "s")) {
-        if (*d <= 0) top.fail(top.node("duration"), "duration", "must be greater than 0 s, found " + show(*d));
-        lesson.settings.duration = *d;
-        lesson.durationAt = where(*top.node("duration"));
-    }
-
-    if (const toml::node* renderNode = root.get("render")) {
-        const toml::table* rt = renderNode->as_table();
-        if (!rt) top.fail(renderNode, "render", "expected a [render] table, found " + typeName(*renderNode));
-        lesson.render = readRender(path, *rt);
+    std::map<std::string, Template> templates = readTemplates(top, root.get("template"));
+    for (const auto& [name, tmpl] : templates) {
+        const TableReader r(path, *tmpl.table, "template." + name + ".", "", d);
+        r.rejectUnknownKeys(lessonTemplateKeys(), "[template." + name + "] (a template holds body keys but "
+                                                  "'name' and 'like')");
     }
 
     const toml::node* bodiesNode = root.get("body");
-    if (!bodiesNode) throw LessonError(path, {}, "body", "no [[body]] tables: a lesson needs at least two bodies");
+    if (!bodiesNode) {
+        d.add(LessonError(path, {}, "body", "no [[body]] tables: a lesson needs at least two bodies"));
+        d.throwIfAny();
+    }
     const toml::array* bodies = bodiesNode->as_array();
-    if (!bodies || !bodies->is_array_of_tables())
-        top.fail(bodiesNode, "body", "expected [[body]] tables, found " + typeName(*bodiesNode));
+    if (!bodies || !bodies->is_array_of_tables()) {
+        d.attempt([&] { top.fail(bodiesNode, "body", "expected [[body]] tables, found " + typeName(*bodiesNode)); });
+        d.throwIfAny();
+    }
 
+    EarlierBodies earlier;
     std::vector<const toml::node*> positionNodes;
+    bool allBodiesRead = true;
     for (size_t i = 0; i < bodies->size(); ++i) {
-        BodyEntry e = readBody(path, *bodies->get(i)->as_table(), int(i + 1));
-        for (size_t k = 0; k < lesson.names.size(); ++k)
-            if (lesson.names[k] == e.name)
-                throw LessonError(path, where(*bodies->get(i)->as_table()->get("name")),
-                                  "body[" + std::to_string(i + 1) + "].name",
+        const toml::table& t = *bodies->get(i)->as_table();
+        BodyEntry e = readBody(path, t, int(i + 1), d, templates, earlier);
+        for (size_t k = 0; k < earlier.names.size(); ++k)
+            if (!e.name.empty() && earlier.names[k] == e.name) {
+                d.add(LessonError(path, where(*t.get("name")), "body[" + std::to_string(i + 1) + "].name",
                                   "duplicate body name \"" + e.name + "\" (already used by body[" +
                                       std::to_string(k + 1) + "] at line " +
-                                      std::to_string(lesson.bodyLocations[k].line) + ")");
+                                      std::to_string(lesson.bodyLocations[k].line) + ")"));
+                break;
+            }
+        earlier.names.push_back(e.name);
+        earlier.bodies.push_back(e.body);
+        allBodiesRead &= e.body.has_value();
         lesson.names.push_back(e.name);
-        lesson.bodies.push_back(e.body);
+        if (e.body) lesson.bodies.push_back(*e.body);
+        lesson.ownRestitution.push_back(e.restitution);
         lesson.bodyLocations.push_back(e.at);
         positionNodes.push_back(e.positionNode);
     }
-    if (lesson.bodies.size() < 2)
-        throw LessonError(path, lesson.bodyLocations.front(), "body",
-                          "only one body: a collision needs at least two (add a [[body]], e.g. a static wall)");
+    if (bodies->size() < 2)
+        d.add(LessonError(path, lesson.bodyLocations.front(), "body",
+                          "only one body: a collision needs at least two (add a [[body]], e.g. a static wall)"));
+    // Overlaps need every body in place; with errors elsewhere they would only add noise.
+    d.throwIfAny();
+    if (!allBodiesRead) throw LessonError(path, {}, "", "internal: a body failed without an error");
+
+    if (std::any_of(lesson.ownRestitution.begin(), lesson.ownRestitution.end(), [](auto& e) { return e.has_value(); }))
+        lesson.settings.bodyRestitution = lesson.ownRestitution;
 
     const double tol = 1e-9 * sceneSize(lesson.bodies);
     for (const Overlap& o : findOverlaps(lesson.bodies, tol)) {
         std::ostringstream msg;
         msg << "bodies \"" << lesson.names[o.body1] << "\" and \"" << lesson.names[o.body2] << "\" overlap by "
             << o.depth << " m at the start; move them apart (or exactly into contact)";
-        throw LessonError(path, where(*positionNodes[o.body2]), "body[" + std::to_string(o.body2 + 1) + "].position",
-                          msg.str());
+        const toml::node* at = positionNodes[o.body2];
+        std::string keyName = "position";
+        for (const char* k : {"position", "touching", "contact"})
+            if (bodies->get(o.body2)->as_table()->get(k)) keyName = k;
+        d.add(LessonError(path, at ? where(*at) : lesson.bodyLocations[o.body2],
+                          "body[" + std::to_string(o.body2 + 1) + "]." + keyName, msg.str()));
     }
+    d.throwIfAny();
     return lesson;
 }
 
