@@ -115,11 +115,22 @@ if(box2d_FOUND)
   target_link_libraries(impulse_reference PUBLIC impulse_lesson PRIVATE box2d::box2d)
 endif()
 
+# The templates of `impulse new`, compiled in like the shaders and themes.
+set(IMPULSE_LESSON_TEMPLATES
+  ${CMAKE_CURRENT_SOURCE_DIR}/lessons/templates/two-balls.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/lessons/templates/boxes.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/lessons/templates/wall.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/lessons/templates/floor.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/lessons/templates/cradle.toml)
+impulse_embed(embedded_templates.hpp "lesson templates" ${IMPULSE_LESSON_TEMPLATES})
 add_executable(impulse
   src/cli/main.cpp
   src/cli/render_command.cpp
   src/cli/compare_command.cpp
-  src/cli/step_through.cpp)
+  src/cli/new_command.cpp
+  src/cli/step_through.cpp
+  ${IMPULSE_GENERATED}/embedded_templates.hpp.stamp)
+target_include_directories(impulse PRIVATE ${IMPULSE_GENERATED})
 target_link_libraries(impulse PRIVATE impulse_explain impulse_render CLI11::CLI11)
 if(box2d_FOUND)
   target_link_libraries(impulse PRIVATE impulse_reference)

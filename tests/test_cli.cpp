@@ -720,3 +720,99 @@ TEST_CASE("cli: an unknown subcommand exits 2 and the message names it") {
         CHECK(contains(r.err, word));
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// authoring: every problem at once, and `impulse new`
+
+TEST_CASE("cli: validate reports every mistake of a file at once") {
+    // tests/data/multi/several-mistakes.toml: five mistakes, each on the line its comment marks.
+    const std::string file = fs::path(kBadDir).parent_path().string() + "/multi/several-mistakes.toml";
+    const std::vector<Expected> expected = {
+        {file, 3, 15, "restitution = 1.5", "restitution", {"between 0 and 1", "found 1.5"}},
+        {file, 4, 10, "gravty = [0.0, -9.81]", "gravty", {"unknown key 'gravty'", "did you mean 'gravity'?"}},
+        {file, 10, 8, "mass = -1.0", "body[1].mass", {"greater than 0 kg", "found -1", "ball 1"}},
+        {file, 13, 9, "speed = 2.0", "body[1].speed", {"'velocity'", "not both", "ball 1"}},
+        {file, 17, 9, "shape = \"cirlce\"", "body[2].shape", {"did you mean \"circle\"?", "ball 2"}},
+    };
+    const RunResult r = runImpulse({"validate", file});
+    CAPTURE(r.err);
+    CHECK_FALSE(r.signalled);
+    CHECK(r.code == 1);
+    CHECK(r.out.empty());
+    std::istringstream lines(r.err);
+    std::string line;
+    size_t k = 0;
+    for (; std::getline(lines, line); ++k) {
+        REQUIRE(k < expected.size());
+        const Expected& x = expected[k];
+        CAPTURE(line);
+        CHECK(contains(lineOf(file, x.line), x.lineText));
+        CHECK(line.rfind(expectedPrefix(x), 0) == 0);
+        for (const auto& w : x.words) CHECK(contains(line, w));
+    }
+    CHECK(k == expected.size());
+    // solve stops on the same problems, all of them.
+    const RunResult s = runImpulse({"solve", file});
+    CHECK(s.code == 1);
+    CHECK(s.err == r.err);
+}
+
+namespace {
+// A fresh empty folder under the system's temporary folder, removed at the end of the test.
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        path = fs::temp_directory_path() / ("impulse_cli_new_" + std::to_string(::getpid()));
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+};
+}  // namespace
+
+TEST_CASE("cli: new writes every template, and each validates and solves as written") {
+    TempDir dir;
+    for (const std::string name : {"two-balls", "boxes", "wall", "floor", "cradle"}) {
+        CAPTURE(name);
+        const RunResult w = runImpulse({"new", "my-" + name, "--template", name}, inDir(dir.path.string()));
+        CAPTURE(w.err);
+        CHECK(w.code == 0);
+        const fs::path file = dir.path / ("my-" + name + ".toml");
+        REQUIRE(fs::exists(file));
+        // The text written is the template in lessons/templates, comments and all.
+        CHECK(readText(file.string()) == readText(kLessonsDir + "/templates/" + name + ".toml"));
+        const RunResult v = runImpulse({"validate", file.string()});
+        CAPTURE(v.err);
+        CHECK(v.code == 0);
+        CHECK(contains(v.out, ": ok: "));
+        const RunResult s = runImpulse({"solve", file.string()});
+        CHECK(s.code == 0);
+        CHECK(s.err.empty());
+        CHECK(contains(s.out, titleOf(file.string())));
+    }
+}
+
+TEST_CASE("cli: new refuses to overwrite a file without --force, keeps .toml names, rejects unknown templates") {
+    TempDir dir;
+    const RunOptions here = inDir(dir.path.string());
+    CHECK(runImpulse({"new", "lesson.toml"}, here).code == 0);  // already ends in .toml: not lesson.toml.toml
+    REQUIRE(fs::exists(dir.path / "lesson.toml"));
+    CHECK_FALSE(fs::exists(dir.path / "lesson.toml.toml"));
+    { std::ofstream(dir.path / "lesson.toml") << "# mine\n"; }
+    const RunResult again = runImpulse({"new", "lesson", "--template", "wall"}, here);
+    CHECK(again.code == 1);
+    CHECK(contains(again.err, "lesson.toml already exists"));
+    CHECK(contains(again.err, "--force"));
+    CHECK(readText((dir.path / "lesson.toml").string()) == "# mine\n");
+    const RunResult forced = runImpulse({"new", "lesson", "--template", "wall", "--force"}, here);
+    CHECK(forced.code == 0);
+    CHECK(readText((dir.path / "lesson.toml").string()) == readText(kLessonsDir + "/templates/wall.toml"));
+    const RunResult unknown = runImpulse({"new", "x", "--template", "walls"}, here);
+    CHECK(unknown.code == 2);
+    CHECK(contains(unknown.err, "walls"));
+    CHECK_FALSE(fs::exists(dir.path / "x.toml"));
+    const RunResult help = runImpulse({"new", "--help"});
+    CHECK(help.code == 0);
+    CHECK(contains(help.out, "Examples:\n  impulse new"));
+    CHECK(contains(help.out, "--force"));
+}

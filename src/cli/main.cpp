@@ -15,6 +15,7 @@
 #include "lesson/lesson.hpp"
 #include "lesson/suggest.hpp"
 #include "compare_command.hpp"
+#include "new_command.hpp"
 #include "render_command.hpp"
 #include "step_through.hpp"
 
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
     app.footer("Examples:\n  impulse solve lessons/7.1-oblique-balls.toml\n  impulse step 7.2\n"
                "  impulse solve 7.1 --json\n  impulse validate lessons/*.toml\n"
                "  impulse render lessons/7.2-spinning-boxes.toml --out frames\n  impulse compare 7.1 --hz 120\n"
-               "  impulse lessons");
+               "  impulse new my-lesson --template boxes\n  impulse lessons");
     Options o;
 
     CLI::App* solveCmd = app.add_subcommand("solve", "Print the worked solution of a lesson, as the exercise sheet does");
@@ -123,6 +124,8 @@ int main(int argc, char** argv) {
     CLI::App* validateCmd = app.add_subcommand("validate", "Check lesson files without printing a solution");
     validateCmd->add_option("LESSON", o.lessons, "Lesson files")->required();
     validateCmd->footer("Checks syntax, keys, types, values, overlaps at the start, and that something collides.\n"
+                        "Reports every problem of a file at once, one line each (FILE:LINE:COLUMN: error: KEY: ...);\n"
+                        "a TOML syntax error stops the reading of its file, so it comes alone.\n"
                         "Prints 'ok' per good file; errors go to standard error; exit code 1 if any file is wrong.\n"
                         "Example:\n  impulse validate lessons/*.toml");
 
@@ -131,17 +134,20 @@ int main(int argc, char** argv) {
     CompareOptions compareOptions;
     CLI::App* compareCmd = addCompareCommand(app, compareOptions);
 
+    NewOptions newOptions;
+    CLI::App* newCmd = addNewCommand(app, newOptions);
+
     app.add_subcommand("lessons", "List the bundled lessons with their titles")
         ->footer("Example:\n  impulse lessons");
 
     // CLI11 would only say "a subcommand is required" for a misspelt one: name it instead.
     if (argc > 1 && argv[1][0] != '-') {
-        const std::vector<std::string> commands = {"solve", "step", "validate", "render", "compare", "lessons"};
+        const std::vector<std::string> commands = {"solve", "step", "validate", "render", "compare", "new", "lessons"};
         const std::string word = argv[1];
         if (std::find(commands.begin(), commands.end(), word) == commands.end()) {
             std::cerr << "impulse: unknown command '" << word << "'";
             if (auto s = closestMatch(word, commands)) std::cerr << "; did you mean '" << *s << "'?";
-            std::cerr << "\nCommands: solve, step, validate, render, compare, lessons. Run 'impulse --help' for more.\n";
+            std::cerr << "\nCommands: solve, step, validate, render, compare, new, lessons. Run 'impulse --help' for more.\n";
             return kUsageError;
         }
     }
@@ -163,6 +169,7 @@ int main(int argc, char** argv) {
         if (validateCmd->parsed()) return validate(o, argv0);
         if (renderCmd->parsed()) return runRender(renderOptions, argv0);
         if (compareCmd->parsed()) return runCompare(compareOptions, argv0);
+        if (newCmd->parsed()) return runNew(newOptions);
         return listLessons(argv0);
     } catch (const LessonError& e) {
         std::cerr << e.what() << "\n";
