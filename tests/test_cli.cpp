@@ -816,3 +816,14 @@ TEST_CASE("cli: new refuses to overwrite a file without --force, keeps .toml nam
     CHECK(contains(help.out, "Examples:\n  impulse new"));
     CHECK(contains(help.out, "--force"));
 }
+
+TEST_CASE("cli: a bundled lesson's whole name wins over the longer names it starts") {
+    // head-on-elastic.toml and head-on-elastic-equal.toml: "head-on-elastic" is the first.
+    const RunResult r = runImpulse({"solve", "head-on-elastic"}, inDir(kBadDir));
+    CAPTURE(r.err);
+    CHECK(r.code == 0);
+    CHECK(contains(r.out, titleOf(kLessonsDir + "/head-on-elastic.toml")));
+    const RunResult both = runImpulse({"solve", "head-on-el"}, inDir(kBadDir));
+    CHECK(both.code == 1);
+    CHECK(contains(both.err, "head-on-elastic-equal.toml"));
+}

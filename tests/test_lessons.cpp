@@ -31,7 +31,7 @@ TEST_CASE("every bundled lesson loads, solves and passes its conservation audit"
         CHECK(!r.collisions.empty());
         for (const auto& c : r.collisions) CHECK(c.audit.conserved);
     }
-    CHECK(count >= 6);
+    CHECK(count >= 12);  // the library issue 7 asks for
 }
 
 TEST_CASE("lesson 7.1 reproduces the sheet") {
@@ -161,4 +161,125 @@ TEST_CASE("the same lesson gives the same bits") {
         CHECK(a.collisions[k].after[0].velocity == b.collisions[k].after[0].velocity);
     }
     CHECK(a.keyframes.back().bodies[0].position == b.keyframes.back().bodies[0].position);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The rest of the library. 1D closed form (momentum and Newton's law along the line of centres):
+//   v1' = ((m1 - e m2) v1 + (1 + e) m2 v2) / (m1 + m2),  v2' = ((m2 - e m1) v2 + (1 + e) m1 v1) / (m1 + m2),
+//   energy lost = mu (1 - e^2) (v1 - v2)^2 / 2 with mu = m1 m2 / (m1 + m2).
+
+namespace {
+struct OneD {
+    double v1, v2, lost;
+};
+OneD oneD(double m1, double m2, double v1, double v2, double e) {
+    const double M = m1 + m2, mu = m1 * m2 / M;
+    return {((m1 - e * m2) * v1 + (1 + e) * m2 * v2) / M, ((m2 - e * m1) * v2 + (1 + e) * m1 * v1) / M,
+            mu * (1 - e * e) * (v1 - v2) * (v1 - v2) / 2};
+}
+void checkOneD(const std::string& file, double m1, double m2, double v1, double v2, double e, double gap) {
+    CAPTURE(file);
+    const SimulationResult r = solveFile(file);
+    REQUIRE(r.collisions.size() == 1);
+    const auto& c = r.collisions[0];
+    const OneD x = oneD(m1, m2, v1, v2, e);
+    CHECK(c.time == doctest::Approx(gap / (v1 - v2)).epsilon(1e-12));  // the gap closes at v1 - v2
+    CHECK(c.after[0].velocity.x() == doctest::Approx(x.v1).epsilon(1e-12));
+    CHECK(c.after[1].velocity.x() == doctest::Approx(x.v2).epsilon(1e-12));
+    CHECK(std::abs(c.after[0].velocity.y()) < 1e-12);
+    CHECK(c.audit.energyLost == doctest::Approx(x.lost).epsilon(1e-12));
+}
+}  // namespace
+
+TEST_CASE("head-on elastic, equal masses: the balls swap velocities") {
+    // e = 1, m1 = m2: v1' = v2 = -1, v2' = v1 = 3; the closed form says the same.
+    checkOneD("head-on-elastic-equal.toml", 1, 1, 3, -1, 1, 1.5);
+    const SimulationResult r = solveFile("head-on-elastic-equal.toml");
+    CHECK(r.collisions[0].after[0].velocity.x() == doctest::Approx(-1.0).epsilon(1e-12));
+    CHECK(r.collisions[0].after[1].velocity.x() == doctest::Approx(3.0).epsilon(1e-12));
+}
+
+TEST_CASE("head-on inelastic, equal masses: (1 - e) u / 2 and (1 + e) u / 2") {
+    // u = 4, e = 0.5: 1 and 3 m/s; lost (m/2)(1 - e^2) u^2 / 2 = 0.25 x 0.75 x 16 / 2 = 1.5 J.
+    checkOneD("head-on-inelastic-equal.toml", 0.5, 0.5, 4, 0, 0.5, 1.0);
+    const SimulationResult r = solveFile("head-on-inelastic-equal.toml");
+    CHECK(r.collisions[0].after[0].velocity.x() == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(r.collisions[0].audit.energyLost == doctest::Approx(1.5).epsilon(1e-12));
+}
+
+TEST_CASE("head-on inelastic, unequal masses: the 1D closed form") {
+    // 3 kg at 2, 1 kg at -2, e = 0.5: v1' = (2.5 x 2 - 1.5 x 2) / 4 = 0.5, v2' = (0.5 x 2 + 9) / 4 = 2.5;
+    // lost (3/4)(0.75)(16)/2 = 4.5 J. The light ball's velocity is given as speed 2 at 180 degrees.
+    checkOneD("head-on-inelastic-unequal.toml", 3, 1, 2, -2, 0.5, 1.9);
+    const SimulationResult r = solveFile("head-on-inelastic-unequal.toml");
+    CHECK(r.collisions[0].after[0].velocity.x() == doctest::Approx(0.5).epsilon(1e-12));
+    CHECK(r.collisions[0].after[1].velocity.x() == doctest::Approx(2.5).epsilon(1e-12));
+    CHECK(r.collisions[0].audit.energyLost == doctest::Approx(4.5).epsilon(1e-12));
+}
+
+TEST_CASE("billiard break: one impact after another at one instant, fastest first, flagged order-dependent") {
+    // Derivation in the lesson's comment (e = 1, equal masses, v = 2): each two-body impact gives
+    // the struck ball the normal component of the relative velocity.
+    Lesson lesson;
+    const SimulationResult r = solveFile("billiard-break.toml", &lesson);
+    const double v = 2, s3 = std::sqrt(3.0);
+    REQUIRE(r.collisions.size() == 4);
+    for (const auto& c : r.collisions) CHECK(c.time == doctest::Approx(0.94 / v).epsilon(1e-12));
+    const std::pair<std::string, std::string> pairs[] = {
+        {"cue ball", "apex ball"}, {"apex ball", "upper ball"}, {"apex ball", "lower ball"}, {"cue ball", "apex ball"}};
+    for (int k = 0; k < 4; ++k) {
+        CHECK(lesson.names[r.collisions[k].body1] == pairs[k].first);
+        CHECK(lesson.names[r.collisions[k].body2] == pairs[k].second);
+    }
+    CHECK(r.collisions[1].orderDependent);  // the two back balls were equally fast
+    const auto& end = r.keyframes.back().bodies;
+    const Vec2 expected[] = {Vec2(-v / 8, 0), Vec2(0, -s3 * v / 8), Vec2(3 * v / 4, s3 * v / 4), Vec2(3 * v / 8, -s3 * v / 8)};
+    for (int i = 0; i < 4; ++i) {
+        CAPTURE(i);
+        CHECK(std::abs(end[i].velocity.x() - expected[i].x()) < 1e-12);
+        CHECK(std::abs(end[i].velocity.y() - expected[i].y()) < 1e-12);
+    }
+}
+
+TEST_CASE("box dropped on its corner: the impulse formula with an arm") {
+    // See the lesson's comment: v0 = sqrt(2 g h), r1x = -0.2 (cos 30 - sin 30), I = (0.16 + 0.16) / 12.
+    const SimulationResult r = solveFile("box-dropped-on-corner.toml");
+    REQUIRE(r.collisions.size() == 1);
+    const auto& c = r.collisions[0];
+    const double h = 1, e = 0.5, m = 1, I = m * 0.32 / 12, v0 = std::sqrt(2 * kG * h);
+    const double r1x = -0.2 * (std::cos(M_PI / 6) - std::sin(M_PI / 6));
+    const double j = -(1 + e) * v0 / (1 / m + r1x * r1x / I);
+    CHECK(c.time == doctest::Approx(std::sqrt(2 * h / kG)).epsilon(1e-12));
+    CHECK(c.pointCount == 1);  // one corner
+    CHECK(c.impulse == doctest::Approx(j).epsilon(1e-12));
+    CHECK(std::abs(c.after[0].velocity.x()) < 1e-12);
+    CHECK(c.after[0].velocity.y() == doctest::Approx(-v0 - j / m).epsilon(1e-12));
+    CHECK(c.after[0].angularVelocity == doctest::Approx(-j * r1x / I).epsilon(1e-12));
+    CHECK(c.after[0].angularVelocity < 0);  // clockwise: the floor pushes up left of the centre
+}
+
+TEST_CASE("centre of percussion: struck at d = I / (M q), the rod's bottom end is at rest right after") {
+    // See the lesson's comment: d = 1.01 / 6, j = -(1 + e) u / (1/m + 1/M + d^2 / I).
+    const SimulationResult r = solveFile("centre-of-percussion.toml");
+    REQUIRE(r.collisions.size() == 1);
+    const auto& c = r.collisions[0];
+    const double m = 0.5, M = 1, e = 0.5, u = 4, I = M * 1.01 / 12, d = 1.01 / 6;
+    const double j = -(1 + e) * u / (1 / m + 1 / M + d * d / I);
+    CHECK(c.time == doctest::Approx(0.4 / u).epsilon(1e-12));
+    CHECK(c.impulse == doctest::Approx(j).epsilon(1e-12));
+    CHECK(c.after[1].velocity.x() == doctest::Approx(-j / M).epsilon(1e-12));  // the rod gets -j n
+    CHECK(c.after[1].angularVelocity == doctest::Approx(d * j / I).epsilon(1e-12));
+    // The bottom end, 0.5 m below the centre: v + w x r with r = (0, -0.5) gives vx + 0.5 w,
+    // = -j/M + 0.5 d j / I = j (-1 + 0.5 x 2) = 0 (d / I = 2 / M).
+    const Vec2 end = c.after[1].velocity + cross(c.after[1].angularVelocity, Vec2(0, -0.5));
+    CHECK(end.norm() < 1e-12);
+}
+
+TEST_CASE("mixed materials: per-body restitution with the min rule") {
+    // e = min(0.9, 0.3) = 0.3; the ball arrives at v0 = sqrt(2 g h) and leaves at 0.3 v0.
+    const SimulationResult r = solveFile("mixed-materials.toml");
+    REQUIRE(r.collisions.size() == 1);
+    const double v0 = std::sqrt(2 * kG * 1.0);
+    CHECK(r.collisions[0].restitution == 0.3);
+    CHECK(r.collisions[0].after[0].velocity.y() == doctest::Approx(0.3 * v0).epsilon(1e-12));
 }

@@ -44,6 +44,7 @@ std::string resolveLessonArgument(const std::string& arg, const std::string& arg
     std::vector<std::string> matches;
     for (const auto& path : bundledLessons(argv0)) {
         const std::string name = fs::path(path).filename().string();
+        if (name == arg + ".toml") return path;  // a whole name wins over longer ones it starts
         if (name.rfind(arg, 0) == 0) matches.push_back(path);
     }
     if (matches.size() > 1) {

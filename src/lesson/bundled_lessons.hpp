@@ -13,8 +13,9 @@ std::string bundledLessonsDir(const std::string& argv0);
 // Sorted paths of the bundled *.toml lessons.
 std::vector<std::string> bundledLessons(const std::string& argv0);
 
-// `arg` itself when it is an existing file; otherwise the bundled lesson whose file name
-// starts with `arg` (so "7.1" finds lessons/7.1-oblique-balls.toml); otherwise `arg`
+// `arg` itself when it is an existing file; otherwise the bundled lesson named `arg`.toml, or
+// else the one whose file name starts with `arg` (so "7.1" finds lessons/7.1-oblique-balls.toml,
+// and "head-on-elastic" head-on-elastic.toml, not head-on-elastic-equal.toml); otherwise `arg`
 // unchanged, so the loader reports the missing file. Throws LessonError when `arg` is the start
 // of several bundled lessons' names, listing them.
 std::string resolveLessonArgument(const std::string& arg, const std::string& argv0);
