@@ -18,7 +18,8 @@ add_executable(lesson_tests
   main.cpp
   test_lessons.cpp
   test_explain.cpp
-  test_authoring.cpp)
+  test_authoring.cpp
+  test_lessons_readme.cpp)
 target_link_libraries(lesson_tests PRIVATE impulse_explain doctest::doctest)
 target_compile_definitions(lesson_tests PRIVATE IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
 doctest_discover_tests(lesson_tests)
