@@ -827,3 +827,19 @@ TEST_CASE("cli: a bundled lesson's whole name wins over the longer names it star
     CHECK(both.code == 1);
     CHECK(contains(both.err, "head-on-elastic-equal.toml"));
 }
+
+TEST_CASE("cli: solve shows each body's own restitution and the rule that combines them") {
+    // mixed-materials.toml: ball 0.9, floor 0.3, restitution_rule = "min".
+    const RunResult r = runImpulse({"solve", "mixed-materials"});
+    CAPTURE(r.err);
+    REQUIRE(r.code == 0);
+    CHECK(contains(r.out, "own e = 0.9"));
+    CHECK(contains(r.out, "own e = 0.3"));
+    CHECK(contains(r.out, "e = min(e1, e2)"));
+    const RunResult j = runImpulse({"solve", "mixed-materials", "--json"});
+    REQUIRE(j.code == 0);
+    const nlohmann::json doc = nlohmann::json::parse(j.out);
+    CHECK(doc["body_restitution"] == nlohmann::json::array({0.9, 0.3}));
+    CHECK(doc["restitution_rule"] == "min(e1, e2)");
+    CHECK(doc["collisions"][0]["restitution"].get<double>() == 0.3);
+}

@@ -67,6 +67,13 @@ nlohmann::ordered_json jsonReport(const Lesson& lesson, const SimulationResult& 
     out["title"] = lesson.title;
     out["question"] = lesson.question;
     out["restitution"] = lesson.settings.restitution;
+    if (!lesson.settings.bodyRestitution.empty()) {
+        // Each body's own e (null: the lesson's), and how a pair's e follows from them.
+        json own = json::array();
+        for (const auto& e : lesson.settings.bodyRestitution) own.push_back(e ? json(*e) : json(nullptr));
+        out["body_restitution"] = own;
+        out["restitution_rule"] = restitutionRuleFormula(lesson.settings.restitutionRule);
+    }
     out["models"] = {{"gravity", r.models.gravity},
                      {"rotation", r.models.rotation},
                      {"friction", r.models.friction},

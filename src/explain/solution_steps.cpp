@@ -66,10 +66,17 @@ private:
                 line += ", v = " + vec(b.velocity, "m/s");
                 if (result_.models.rotation || b.angularVelocity != 0) line += ", w = " + num(b.angularVelocity, "rad/s");
             }
+            if (i < lesson_.ownRestitution.size() && lesson_.ownRestitution[i])
+                line += ", own e = " + num(*lesson_.ownRestitution[i]);
             s.lines.push_back(line);
         }
         s.lines.push_back("  coefficient of restitution e = " + num(lesson_.settings.restitution) +
                           (lesson_.restitutionGiven ? "" : " (not given: perfectly elastic)"));
+        if (!lesson_.settings.bodyRestitution.empty())
+            s.lines.push_back(std::string("  a collision in which a body has its own e takes e = ") +
+                              restitutionRuleFormula(lesson_.settings.restitutionRule) +
+                              " (the lesson's e for a body without one)" +
+                              (lesson_.restitutionRuleGiven ? "" : "; rule not given: max, as Box2D"));
         if (result_.models.friction) s.lines.push_back("  coefficient of friction mu = " + num(lesson_.settings.friction));
         if (result_.models.gravity) s.lines.push_back("  gravity g = " + vec(lesson_.settings.gravity, "m/s^2"));
         if (result_.models.rotation)

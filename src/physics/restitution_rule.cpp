@@ -14,4 +14,14 @@ double combinedRestitution(double e1, double e2, RestitutionRule rule) {
     return std::max(e1, e2);
 }
 
+const char* restitutionRuleFormula(RestitutionRule rule) {
+    switch (rule) {
+        case RestitutionRule::Min: return "min(e1, e2)";
+        case RestitutionRule::Max: return "max(e1, e2)";
+        case RestitutionRule::Mean: return "(e1 + e2) / 2";
+        case RestitutionRule::Product: return "e1 e2";
+    }
+    return "max(e1, e2)";
+}
+
 }  // namespace impulse

@@ -19,4 +19,7 @@ enum class RestitutionRule {
 // The e of a collision between bodies whose own coefficients are e1 and e2 (each in [0, 1]).
 double combinedRestitution(double e1, double e2, RestitutionRule rule);
 
+// The rule as a formula, for explanations: "max(e1, e2)", "e1 e2", ...
+const char* restitutionRuleFormula(RestitutionRule rule);
+
 }  // namespace impulse
