@@ -168,12 +168,16 @@ public:
 
     [[noreturn]] void fail(const toml::node* at, const std::string& key, const std::string& message) const {
         const SourceLocation loc = at ? where(*at) : where(table_);
-        std::string note = owner_;
-        if (at && inherited_ && !table_.get(key) && inherited_->get(key)) {
-            note = owner_.empty() ? " (inherited from " + inheritedFrom_ + ")"
-                                  : owner_.substr(0, owner_.size() - 1) + ", inherited from " + inheritedFrom_ + ")";
-        }
-        throw LessonError(file_, loc, prefix_ + key, message + note);
+        throw LessonError(file_, loc, prefix_ + key, message + (at && inheritedKey(key) ? inheritedOwner() : owner_));
+    }
+
+    // The key comes from the template, not from this table.
+    bool inheritedKey(const std::string& key) const { return inherited_ && !table_.get(key) && inherited_->get(key); }
+
+    // ' (body "ball 1", inherited from [template.ball] at line 4)'
+    std::string inheritedOwner() const {
+        const std::string from = "inherited from " + inheritedFrom_ + ")";
+        return owner_.empty() ? " (" + from : owner_.substr(0, owner_.size() - 1) + ", " + from;
     }
 
     const toml::node* node(const std::string& key) const {
@@ -268,10 +272,7 @@ public:
         const toml::node* n = node(key);
         const toml::table* t = n ? n->as_table() : nullptr;
         if (!t) fail(n, key, "expected a table such as " + example + ", found " + typeName(*n));
-        const bool own = table_.get(key) != nullptr;
-        TableReader r(file_, *t, prefix_ + key + ".", owner_, diags_);
-        if (!own) r.owner_ = owner_.empty() ? " (inherited from " + inheritedFrom_ + ")"
-                                            : owner_.substr(0, owner_.size() - 1) + ", inherited from " + inheritedFrom_ + ")";
+        TableReader r(file_, *t, prefix_ + key + ".", inheritedKey(key) ? inheritedOwner() : owner_, diags_);
         r.rejectUnknownKeys(known, "'" + key + "'");
         return r;
     }
