@@ -61,6 +61,10 @@ int runCompare(const CompareOptions& o, const std::string& argv0) {
         const bool hit = box2d.runToFirstCollision(c.body1, c.body2, maxSteps);
         std::printf("%s\nimpulse (exact, event-driven) against Box2D 2.4 at %g Hz, restitution threshold %g m/s%s\n\n",
                     lesson.title.c_str(), o.hz, o.threshold, o.bullet ? ", bullets" : "");
+        if (!lesson.settings.bodyRestitution.empty() && lesson.settings.restitutionRule != RestitutionRule::Max)
+            std::printf("Note: Box2D combines two bodies' restitution by max(e1, e2); this lesson's rule is %s,\n"
+                        "so a pair's e, and with it the answer, can differ for that reason alone.\n\n",
+                        restitutionRuleFormula(lesson.settings.restitutionRule));
         std::printf("First collision: %s and %s\n", lesson.names[c.body1].c_str(), lesson.names[c.body2].c_str());
         std::printf("  %-28s %10s %10s %10s\n", "", "impulse", "Box2D", "Box2D-imp");
         if (!hit) {

@@ -352,6 +352,23 @@ TEST_CASE("impulse compare prints both engines' answers side by side") {
     CHECK(out.find("ball 2 vy after (m/s)           3.24760    3.24760") != std::string::npos);
 }
 
+TEST_CASE("per-body restitution: Box2D gets each body's own e; compare warns when the rule is not Box2D's max") {
+    // mixed-materials.toml: ball 0.9, floor 0.3, rule min (impulse: e = 0.3). Box2D mixes by
+    // max: e = 0.9, so the ball leaves at about 0.9 sqrt(2 g h) with h = 1 m (a step late, in float).
+    const Lesson lesson = loadLesson(kDir + "/mixed-materials.toml");
+    Box2DScene box2d(lesson, Box2DSettings{});
+    REQUIRE(box2d.runToFirstCollision(0, 1, 200));
+    CHECK(box2d.bodies()[0].velocity.y() == doctest::Approx(0.9 * std::sqrt(2 * kG)).epsilon(0.05));
+    impulse_tests::RunOptions opt;
+    opt.lessonsDir = kDir;
+    const auto run = impulse_tests::runProcess(IMPULSE_EXE, {"compare", "mixed-materials"}, opt);
+    CHECK(run.code == 0);
+    CHECK(run.out.find("Box2D combines two bodies' restitution by max(e1, e2); this lesson's rule is min(e1, e2)") !=
+          std::string::npos);
+    const auto plain = impulse_tests::runProcess(IMPULSE_EXE, {"compare", "7.1"}, opt);
+    CHECK(plain.out.find("Box2D combines") == std::string::npos);
+}
+
 TEST_CASE("a projectile landing: impulse lands at the closed-form instant, Box2D within a step of it") {
     // Ball (r = 0.1) from the origin at (3, 12) m/s onto a floor whose top is at y = -5: its
     // bottom reaches the floor when 12 t - g t^2 / 2 - 0.1 = -5, t = (12 + sqrt(144 + 2 g 4.9)) / g.
