@@ -4,6 +4,7 @@ add_executable(physics_tests
   main.cpp
   test_seed_exercises.cpp
   test_closed_forms.cpp
+  test_restitution_rule.cpp
   test_collide.cpp
   test_time_of_impact.cpp
   test_events.cpp
@@ -17,7 +18,9 @@ doctest_discover_tests(physics_tests)
 add_executable(lesson_tests
   main.cpp
   test_lessons.cpp
-  test_explain.cpp)
+  test_explain.cpp
+  test_authoring.cpp
+  test_lessons_readme.cpp)
 target_link_libraries(lesson_tests PRIVATE impulse_explain doctest::doctest)
 target_compile_definitions(lesson_tests PRIVATE IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
 doctest_discover_tests(lesson_tests)
