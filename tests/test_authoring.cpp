@@ -46,6 +46,9 @@ mass = 1.0
 position = [0.0, 0.0]
 )";
 
+// The start of a second body, "b", a 1 kg ball of radius 1 m: each test adds the rest.
+const std::string kBallB = "[[body]]\nname = \"b\"\nshape = \"circle\"\nradius = 1.0\nmass = 1.0\n";
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -112,12 +115,7 @@ position = [0.5, 0.0]
 // speed and direction
 
 TEST_CASE("authoring: speed and direction give the velocity (degrees counter-clockwise from +x)") {
-    const Lesson l = parseLesson(kTwoBalls + R"([[body]]
-name = "b"
-shape = "circle"
-radius = 1.0
-mass = 1.0
-position = [3.0, 0.0]
+    const Lesson l = parseLesson(kTwoBalls + kBallB + R"(position = [3.0, 0.0]
 speed = 4.0
 direction = 150.0
 )", "t.toml");
@@ -126,7 +124,7 @@ direction = 150.0
 }
 
 TEST_CASE("authoring: velocity with speed, or speed without direction, is an error naming the keys") {
-    const std::string ball = kTwoBalls + "[[body]]\nname = \"b\"\nshape = \"circle\"\nradius = 1.0\nmass = 1.0\nposition = [3.0, 0.0]\n";
+    const std::string ball = kTwoBalls + kBallB + "position = [3.0, 0.0]\n";
     const LessonError both = problemOf(ball + "velocity = [1.0, 0.0]\nspeed = 2.0\ndirection = 0.0\n");
     CHECK(both.key() == "body[2].speed");
     CHECK(contains(both.message(), "'velocity'"));
@@ -206,7 +204,7 @@ touching = { body = "crate", angle = 0 }
 }
 
 TEST_CASE("authoring: 'touching' errors: unknown or later body, missing angle, with position") {
-    const std::string b = kTwoBalls + "[[body]]\nname = \"b\"\nshape = \"circle\"\nradius = 1.0\nmass = 1.0\n";
+    const std::string b = kTwoBalls + kBallB;
     const LessonError typo = problemOf(b + "touching = { body = \"anchr\", angle = 30 }\n");
     CHECK(typo.key() == "body[2].touching.body");
     CHECK(contains(typo.message(), "did you mean \"anchor\"?"));
@@ -327,12 +325,7 @@ velocity = [0.0, -1.0]
     CHECK(problemOf(b + "contact = { body = \"floor\", face = \"top\", at = 1.5 }\n").key() == "body[2].contact.at");
     CHECK(problemOf(b + "contact = { face = \"top\" }\n").key() == "body[2].contact.body");
     // A circle has no faces.
-    const LessonError round = problemOf(kTwoBalls + R"([[body]]
-name = "b"
-shape = "circle"
-radius = 1.0
-mass = 1.0
-contact = { body = "anchor", face = "top" }
+    const LessonError round = problemOf(kTwoBalls + kBallB + R"(contact = { body = "anchor", face = "top" }
 )");
     CHECK(round.key() == "body[2].contact.body");
     CHECK(contains(round.message(), "touching"));
@@ -374,12 +367,7 @@ position = [1.0, 0.0]
     const LessonError bad = problemOf("title = \"t\"\nrestitution_rule = \"mini\"\n" + balls);
     CHECK(bad.key() == "restitution_rule");
     CHECK(contains(bad.message(), "did you mean \"min\"?"));
-    const LessonError range = problemOf(kTwoBalls + R"([[body]]
-name = "b"
-shape = "circle"
-radius = 1.0
-mass = 1.0
-restitution = 2.0
+    const LessonError range = problemOf(kTwoBalls + kBallB + R"(restitution = 2.0
 position = [3.0, 0.0]
 )");
     CHECK(range.key() == "body[2].restitution");
@@ -457,7 +445,7 @@ position = [3.0, 0.0]
 // [solver]
 
 TEST_CASE("authoring: [solver] is read into LessonSolver, defaults unset") {
-    const std::string bodies = kTwoBalls + "[[body]]\nname = \"b\"\nshape = \"circle\"\nradius = 1.0\nmass = 1.0\nposition = [3.0, 0.0]\n";
+    const std::string bodies = kTwoBalls + kBallB + "position = [3.0, 0.0]\n";
     const Lesson plain = parseLesson(bodies, "t.toml");
     CHECK(plain.solver.mode == "auto");
     CHECK(!plain.solver.rate);
