@@ -669,10 +669,13 @@ TEST_CASE("cli: --help for the app and each subcommand exits 0 with an example")
     const RunResult app = runImpulse({"--help"});
     CHECK(app.code == 0);
     CHECK(contains(app.out, "Example"));
-    for (const char* sub : {"solve", "step", "validate", "lessons"}) CHECK(contains(app.out, sub));
+    for (const char* sub : {"solve", "step", "validate", "new", "lessons"}) CHECK(contains(app.out, sub));
 
-    const std::vector<std::pair<std::string, std::string>> subs = {
-        {"solve", "--json"}, {"step", "--interactive"}, {"validate", "LESSON"}, {"lessons", "List the bundled"}};
+    const std::vector<std::pair<std::string, std::string>> subs = {{"solve", "--json"},
+                                                                   {"step", "--interactive"},
+                                                                   {"validate", "LESSON"},
+                                                                   {"new", "--template"},
+                                                                   {"lessons", "List the bundled"}};
     for (const auto& [sub, own] : subs) {
         CAPTURE(sub);
         const RunResult r = runImpulse({sub, "--help"});
@@ -681,7 +684,7 @@ TEST_CASE("cli: --help for the app and each subcommand exits 0 with an example")
         CHECK(contains(r.out, "Example"));
         CHECK(contains(r.out, own));
         // The subcommand's own example, not the app's list of examples.
-        CHECK(contains(r.out, "Example:\n  impulse " + sub));
+        CHECK((contains(r.out, "Example:\n  impulse " + sub) || contains(r.out, "Examples:\n  impulse " + sub)));
     }
 }
 
