@@ -52,6 +52,7 @@ add_library(impulse_lesson STATIC
   src/lesson/suggest.cpp
   src/lesson/placement.cpp
   src/lesson/lesson_loader.cpp
+  src/lesson/solver_choice.cpp
   src/lesson/bundled_lessons.cpp)
 target_link_libraries(impulse_lesson PUBLIC impulse_physics tomlplusplus::tomlplusplus)
 target_compile_definitions(impulse_lesson PRIVATE
@@ -61,7 +62,8 @@ target_compile_definitions(impulse_lesson PRIVATE
 add_library(impulse_explain STATIC
   src/explain/format.cpp
   src/explain/solution_steps.cpp
-  src/explain/json_report.cpp)
+  src/explain/json_report.cpp
+  src/explain/stepped_summary.cpp)
 target_link_libraries(impulse_explain PUBLIC impulse_lesson nlohmann_json::nlohmann_json)
 
 # render: lessons to frames through OSMesa. The only module that touches OpenGL.
@@ -138,6 +140,7 @@ add_executable(impulse
   src/cli/bench_command.cpp
   src/cli/bench_measure.cpp
   src/cli/new_command.cpp
+  src/cli/solver_flags.cpp
   src/cli/step_through.cpp
   ${IMPULSE_GENERATED}/embedded_templates.hpp.stamp)
 target_include_directories(impulse PRIVATE ${IMPULSE_GENERATED})

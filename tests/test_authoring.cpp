@@ -461,7 +461,7 @@ substeps = 4
 iterations = 8
 integrator = "symplectic-euler"
 warm_start = true
-continuous = false
+continuous = "speculative"
 )", "t.toml");
     CHECK(full.solver.mode == "stepped");
     CHECK(*full.solver.rate == 240.0);
@@ -469,7 +469,7 @@ continuous = false
     CHECK(*full.solver.iterations == 8);
     CHECK(*full.solver.integrator == "symplectic-euler");
     CHECK(*full.solver.warmStart == true);
-    CHECK(*full.solver.continuous == false);
+    CHECK(*full.solver.continuous == "speculative");
 
     const auto problems = problemsOf(bodies + R"([solver]
 mode = "stepd"

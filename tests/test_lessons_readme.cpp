@@ -72,7 +72,8 @@ TEST_CASE("lessons/README.md names every allowed word of the keys that take one"
     std::stringstream s;
     s << in.rdbuf();
     const std::string text = s.str();
-    for (const auto* words : {&lessonShapeNames(), &lessonFaceNames(), &lessonSolverModes(), &lessonIntegrators()})
+    for (const auto* words : {&lessonShapeNames(), &lessonFaceNames(), &lessonSolverModes(), &lessonIntegrators(),
+                              &lessonContinuousModes()})
         for (const auto& w : *words) {
             CAPTURE(w);
             CHECK(text.find("`\"" + w + "\"`") != std::string::npos);

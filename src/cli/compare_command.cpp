@@ -50,7 +50,7 @@ int runCompare(const CompareOptions& o, const std::string& argv0) {
 #else
     try {
         const Lesson lesson = loadLesson(resolveLessonArgument(o.lesson, argv0));
-        const SimulationResult exact = solveLesson(lesson);
+        const SimulationResult exact = solveLessonExact(lesson);
         const CollisionRecord& c = exact.collisions.front();
         reference::Box2DSettings bs;
         bs.hz = o.hz;

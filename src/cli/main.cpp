@@ -11,13 +11,16 @@
 
 #include "explain/json_report.hpp"
 #include "explain/solution_steps.hpp"
+#include "explain/stepped_summary.hpp"
 #include "lesson/bundled_lessons.hpp"
 #include "lesson/lesson.hpp"
+#include "lesson/solver_choice.hpp"
 #include "lesson/suggest.hpp"
 #include "bench_command.hpp"
 #include "compare_command.hpp"
 #include "new_command.hpp"
 #include "render_command.hpp"
+#include "solver_flags.hpp"
 #include "step_through.hpp"
 
 using namespace impulse;
@@ -33,19 +36,39 @@ struct Options {
     std::vector<std::string> lessons;
     bool json = false;
     bool interactive = false;
+    SolverFlags solver;
 };
 
+Lesson loadWithFlags(const std::string& arg, const Options& o, const std::string& argv0) {
+    Lesson lesson = loadLesson(resolveLessonArgument(arg, argv0));
+    applySolverFlags(o.solver, lesson);
+    return lesson;
+}
+
 int solve(const Options& o, const std::string& argv0) {
-    const Lesson lesson = loadLesson(resolveLessonArgument(o.lesson, argv0));
-    const SimulationResult result = solveLesson(lesson);
-    if (o.json) std::cout << jsonReport(lesson, result).dump(2) << "\n";
-    else std::cout << solutionText(workedSolution(lesson, result));
+    const Lesson lesson = loadWithFlags(o.lesson, o, argv0);
+    const LessonSolution solution = solveLessonWith(lesson);
+    if (o.json) {
+        nlohmann::ordered_json j = jsonReport(lesson, solution.result);
+        j["solver"] = solverJson(solution);
+        std::cout << j.dump(2) << "\n";
+    } else if (solution.stepped) {
+        std::cout << steppedSummary(lesson, solution);
+    } else {
+        std::cout << solutionText(workedSolution(lesson, solution.result));
+    }
     return 0;
 }
 
 int step(const Options& o, const std::string& argv0) {
-    const Lesson lesson = loadLesson(resolveLessonArgument(o.lesson, argv0));
-    const SimulationResult result = solveLesson(lesson);
+    const Lesson lesson = loadWithFlags(o.lesson, o, argv0);
+    const LessonSolution solution = solveLessonWith(lesson);
+    if (solution.stepped) {  // no derivation to walk through
+        std::cout << steppedSummary(lesson, solution)
+                  << "\n(The step-by-step derivation is the exact solver's: impulse step LESSON --mode exact.)\n";
+        return 0;
+    }
+    const SimulationResult& result = solution.result;
     stepThrough(workedSolution(lesson, result), std::cin, std::cout, o.interactive || isatty(STDIN_FILENO));
     return 0;
 }
@@ -54,11 +77,12 @@ int validate(const Options& o, const std::string& argv0) {
     int failures = 0;
     for (const auto& arg : o.lessons) {
         try {
-            const Lesson lesson = loadLesson(resolveLessonArgument(arg, argv0));
-            const SimulationResult result = solveLesson(lesson);
-            std::cout << lesson.path << ": ok: \"" << lesson.title << "\", " << lesson.bodies.size() << " bodies, "
-                      << result.collisions.size() << " collision" << (result.collisions.size() == 1 ? "" : "s")
-                      << "\n";
+            const Lesson lesson = loadWithFlags(arg, o, argv0);
+            const LessonSolution solution = solveLessonWith(lesson);
+            const size_t n = solution.result.collisions.size();
+            std::cout << lesson.path << ": ok: \"" << lesson.title << "\", " << lesson.bodies.size() << " bodies, " << n
+                      << (solution.stepped ? " impact" : " collision") << (n == 1 ? "" : "s")
+                      << (solution.stepped ? " (time-stepped solver)" : "") << "\n";
         } catch (const LessonError& e) {
             std::cerr << e.what() << "\n";
             ++failures;
@@ -111,19 +135,27 @@ int main(int argc, char** argv) {
                        "normal (from the first named body to the second), impulse (the first body receives "
                        "+impulse*normal; negative when approaching), before/after velocities, the per-point trace "
                        "and the conservation audit");
+    addSolverFlags(solveCmd, o.solver);
     solveCmd->footer("Without a 'duration' key the lesson stops after its first collision.\n"
-                     "Example:\n  impulse solve lessons/7.2-spinning-boxes.toml");
+                     "The exact event-driven solver runs unless the lesson's [solver] table or --mode says otherwise,\n"
+                     "or (mode auto) the scene has more than 50 moving bodies or contacts the exact solver cannot\n"
+                     "model (bodies resting on moving bodies); then the time-stepped solver runs and the output says\n"
+                     "which solver ran and why.\n"
+                     "Examples:\n  impulse solve lessons/7.2-spinning-boxes.toml\n"
+                     "  impulse solve lessons/ball-dropped-on-floor.toml --mode stepped --rate 120");
 
     CLI::App* stepCmd = app.add_subcommand("step", "Walk through the worked solution one step at a time");
     stepCmd->add_option("LESSON", o.lesson, "Lesson file (.toml) or bundled lesson name")->required();
     stepCmd->add_flag("--interactive", o.interactive,
                       "Ask after each step even when standard input is not a terminal");
+    addSolverFlags(stepCmd, o.solver);
     stepCmd->footer("Keys: Enter or n = next step, b = back, q = quit.\n"
                     "When standard input is not a terminal, every step is printed and impulse exits.\n"
                     "Example:\n  impulse step lessons/7.1-oblique-balls.toml");
 
     CLI::App* validateCmd = app.add_subcommand("validate", "Check lesson files without printing a solution");
     validateCmd->add_option("LESSON", o.lessons, "Lesson files")->required();
+    addSolverFlags(validateCmd, o.solver);
     validateCmd->footer("Checks syntax, keys, types, values, overlaps at the start, and that something collides.\n"
                         "Reports every problem of a file at once, one line each (FILE:LINE:COLUMN: error: KEY: ...);\n"
                         "a TOML syntax error stops the reading of its file, so it comes alone.\n"

@@ -39,6 +39,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
         "  impulse render lessons/7.2-spinning-boxes.toml --out frames/7.2\n"
         "  impulse render 7.1 --out stills --still impact --size 1920x1080\n"
         "  impulse render ball-dropped --out drop --fps 60 --show momentum --hide energy --video drop.mp4");
+    addSolverFlags(cmd, o.solver);
     return cmd;
 }
 
@@ -73,7 +74,8 @@ void applyOverlays(const std::vector<std::string>& names, bool on, RenderSetting
 
 int runRender(const RenderOptions& o, const std::string& argv0) {
     try {
-        const Lesson lesson = loadLesson(resolveLessonArgument(o.lesson, argv0));
+        Lesson lesson = loadLesson(resolveLessonArgument(o.lesson, argv0));
+        applySolverFlags(o.solver, lesson);
         RenderSettings s = settingsFromLesson(lesson);
         if (!o.size.empty()) parseSize(o.size, s);
         if (o.fps) s.fps = *o.fps;

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "solver_flags.hpp"
+
 namespace impulse {
 
 struct RenderOptions {
@@ -19,6 +21,7 @@ struct RenderOptions {
     std::vector<std::string> show, hide;
     bool keepPartial = false;
     bool quiet = false;
+    SolverFlags solver;
 };
 
 CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o);

@@ -33,7 +33,7 @@ struct LessonSolver {
     std::optional<int> iterations;          // 1..1000 velocity iterations
     std::optional<std::string> integrator;  // "symplectic-euler" | "ballistic"
     std::optional<bool> warmStart;
-    std::optional<bool> continuous;
+    std::optional<std::string> continuous;  // "toi" | "speculative" | "off"
 };
 
 // Overlay names `show` and `hide` accept (checked by the loader, with suggestions).
@@ -67,9 +67,15 @@ Lesson loadLesson(const std::string& path);
 // The same, from text in memory (`path` is used in messages only).
 Lesson parseLesson(const std::string& text, const std::string& path);
 
-// Runs the lesson's scene. Throws LessonError if nothing ever collides, or the event-driven
-// solver cannot get past an instant (named in the message).
+// Runs the lesson's scene with the solver its [solver] table chooses (see solver_choice.hpp for
+// the mode and the reason): the exact event-driven solver by default.
 SimulationResult solveLesson(const Lesson& lesson);
+
+// Runs the lesson with the exact event-driven solver. Throws LessonError if nothing ever
+// collides, or the solver cannot get past an instant (named in the message).
+SimulationResult solveLessonExact(const Lesson& lesson);
+// The checks of solveLessonExact on a result of simulate().
+void requireExactSolution(const Lesson& lesson, const SimulationResult& result);
 
 // Every key the loader knows, for documentation and suggestions.
 const std::vector<std::string>& lessonTopLevelKeys();
@@ -87,5 +93,6 @@ const std::vector<std::string>& lessonFaceNames();
 const std::vector<std::string>& lessonRestitutionRules();
 const std::vector<std::string>& lessonSolverModes();
 const std::vector<std::string>& lessonIntegrators();
+const std::vector<std::string>& lessonContinuousModes();
 
 }  // namespace impulse

@@ -96,6 +96,11 @@ const std::vector<std::string>& lessonIntegrators() {
     return names;
 }
 
+const std::vector<std::string>& lessonContinuousModes() {
+    static const std::vector<std::string> names = {"toi", "speculative", "off"};
+    return names;
+}
+
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
@@ -600,7 +605,7 @@ LessonSolver readSolver(const TableReader& r) {
     d.attempt([&] { out.iterations = r.integer("iterations", 1, 1000); });
     d.attempt([&] { out.integrator = r.choice("integrator", lessonIntegrators(), "integrator"); });
     d.attempt([&] { out.warmStart = r.flag("warm_start"); });
-    d.attempt([&] { out.continuous = r.flag("continuous"); });
+    d.attempt([&] { out.continuous = r.choice("continuous", lessonContinuousModes(), "continuous collision mode"); });
     return out;
 }
 
@@ -770,8 +775,13 @@ Lesson parseLesson(const std::string& text, const std::string& path) {
 
 Lesson loadLesson(const std::string& path) { return parseLesson(readFile(path), path); }
 
-SimulationResult solveLesson(const Lesson& lesson) {
+SimulationResult solveLessonExact(const Lesson& lesson) {
     SimulationResult result = simulate(lesson.bodies, lesson.settings);
+    requireExactSolution(lesson, result);
+    return result;
+}
+
+void requireExactSolution(const Lesson& lesson, const SimulationResult& result) {
     if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents) {
         std::string msg = "the event-driven solver cannot continue: " + result.problem;
         if (result.problemBodies[0] >= 0)
@@ -790,7 +800,6 @@ SimulationResult solveLesson(const Lesson& lesson) {
         msg += ": check the bodies' positions and velocities";
         throw LessonError(lesson.path, lesson.durationAt, lesson.settings.duration ? "duration" : "", msg);
     }
-    return result;
 }
 
 }  // namespace impulse

@@ -456,6 +456,8 @@ SimulationResult simulateStepped(const std::vector<Body>& bodies, const WorldSet
             break;
         }
         keyframe(sim.time());
+        for (const CollisionRecord& r : sim.lastImpacts())
+            if (result.collisions.size() < kMaxRecordedImpacts) result.collisions.push_back(r);
     }
     result.endTime = sim.time();
     return result;

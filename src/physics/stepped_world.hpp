@@ -109,9 +109,11 @@ private:
 };
 
 // Runs the scene for world.duration (required) and records a keyframe after every step, so the
-// renderer and stateAt() serve both solvers. `collisions` stays empty: the stepped solver keeps no
-// per-collision derivation (the worked solutions are the exact solver's). A non-finite step stops
-// the run with StopReason::NonFinite and `problem` naming the body, time and quantity.
+// renderer and stateAt() serve both solvers. `collisions` holds the impacts resolved at their
+// time of impact (the first kMaxRecordedImpacts), each recorded as the exact solver records its
+// collisions; what the soft contacts do between steps has no such record. A non-finite step
+// stops the run with StopReason::NonFinite and `problem` naming the body, time and quantity.
+constexpr size_t kMaxRecordedImpacts = 10000;
 SimulationResult simulateStepped(const std::vector<Body>& bodies, const WorldSettings& world,
                                  const SteppedSettings& settings);
 

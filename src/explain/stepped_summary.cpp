@@ -1,0 +1,78 @@
+#include "stepped_summary.hpp"
+
+#include <iomanip>
+#include <sstream>
+
+#include "format.hpp"
+#include "physics/energy.hpp"
+#include "physics/stepped_world.hpp"
+
+namespace impulse {
+
+std::string solverLine(const LessonSolution& s) {
+    if (!s.stepped) return "exact event-driven solver (" + s.reason + ")";
+    std::ostringstream os;
+    os << "time-stepped solver, " << s.settings.rate << " Hz, " << s.settings.substeps << " sub-steps, "
+       << s.settings.iterations << " iteration" << (s.settings.iterations == 1 ? "" : "s") << ", "
+       << integratorName(s.settings.integrator) << " integrator, continuous collision "
+       << continuousName(s.settings.continuous) << (s.settings.warmStart ? ", warm-started" : "") << " (" << s.reason
+       << ")";
+    return os.str();
+}
+
+std::string steppedSummary(const Lesson& lesson, const LessonSolution& solution, int maxRows) {
+    const SimulationResult& r = solution.result;
+    const bool rotation = r.models.rotation;
+    std::ostringstream os;
+    os << lesson.title << "\n";
+    if (!lesson.question.empty()) os << lesson.question << "\n";
+    os << "\nSolver: " << solverLine(solution) << "\n";
+    os << "The stepped solver gives the motion, not a derivation: each impact between bodies coming from apart\n"
+          "is resolved with the impulse formula at its exact time of impact; lasting contacts are soft\n"
+          "constraints solved by sequential impulses. Errors are of the order of the step: measure them with\n"
+          "'impulse bench " << lesson.path << "'.\n";
+    os << "\nImpacts resolved at their time of impact: " << r.collisions.size()
+       << (r.collisions.size() >= kMaxRecordedImpacts ? " (the first recorded)" : "") << "\n";
+
+    const std::vector<Body>& start = r.keyframes.front().bodies;
+    const std::vector<Body>& end = r.keyframes.back().bodies;
+    os << "\nState at t = " << num(r.endTime) << " s (" << r.keyframes.size() - 2 << " steps):\n";
+    int shown = 0;
+    for (size_t i = 0; i < end.size(); ++i) {
+        if (end[i].isStatic) continue;
+        if (shown++ == maxRows) {
+            os << "  ... and the rest (impulse solve --json lists every body)\n";
+            break;
+        }
+        os << "  " << lesson.names[i] << ": position " << vec(end[i].position) << " m, velocity "
+           << vec(end[i].velocity) << " m/s";
+        if (rotation) os << ", angle " << num(end[i].angle * 180 / M_PI) << " deg, spin " << num(end[i].angularVelocity) << " rad/s";
+        os << "\n";
+    }
+    double e0 = 0, e1 = 0;
+    Vec2 p0 = Vec2::Zero(), p1 = Vec2::Zero();
+    for (size_t i = 0; i < end.size(); ++i) {
+        e0 += kineticEnergy(start[i], rotation), e1 += kineticEnergy(end[i], rotation);
+        p0 += momentum(start[i]), p1 += momentum(end[i]);
+    }
+    os << "\nKinetic energy: " << num(e0) << " J at t = 0, " << num(e1) << " J at the end.\n";
+    os << "Momentum of the moving bodies: " << vec(p0) << " kg m/s at t = 0, " << vec(p1) << " kg m/s at the end"
+       << (r.models.staticBodies || r.models.gravity ? " (walls and gravity change it)" : "") << ".\n";
+    return os.str();
+}
+
+nlohmann::ordered_json solverJson(const LessonSolution& s) {
+    nlohmann::ordered_json j;
+    j["mode"] = s.stepped ? "stepped" : "exact";
+    j["reason"] = s.reason;
+    if (s.stepped)
+        j["settings"] = {{"rate_hz", s.settings.rate},
+                         {"substeps", s.settings.substeps},
+                         {"iterations", s.settings.iterations},
+                         {"integrator", integratorName(s.settings.integrator)},
+                         {"continuous", continuousName(s.settings.continuous)},
+                         {"warm_start", s.settings.warmStart}};
+    return j;
+}
+
+}  // namespace impulse

@@ -1,0 +1,74 @@
+#include "solver_choice.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "physics/stepped_world.hpp"
+
+namespace impulse {
+
+SteppedSettings steppedSettingsFor(const LessonSolver& solver) {
+    SteppedSettings s;
+    if (solver.rate) s.rate = *solver.rate;
+    if (solver.substeps) s.substeps = *solver.substeps;
+    if (solver.iterations) s.iterations = *solver.iterations;
+    if (solver.warmStart) s.warmStart = *solver.warmStart;
+    // The loader admits only the names these accept.
+    if (solver.integrator) s.integrator = integratorFromName(*solver.integrator).value_or(s.integrator);
+    if (solver.continuous) s.continuous = continuousFromName(*solver.continuous).value_or(s.continuous);
+    return s;
+}
+
+namespace {
+
+LessonSolution runStepped(const Lesson& lesson, std::string reason) {
+    if (!lesson.settings.duration)
+        throw LessonError(lesson.path, SourceLocation{}, "duration",
+                          "the time-stepped solver needs a 'duration' (s) to run for (" + reason + ")");
+    LessonSolution out;
+    out.stepped = true;
+    out.settings = steppedSettingsFor(lesson.solver);
+    out.reason = std::move(reason);
+    out.result = simulateStepped(lesson.bodies, lesson.settings, out.settings);
+    if (out.result.stop == StopReason::NonFinite) {
+        std::string msg = out.result.problem;
+        if (out.result.problemBodies[0] >= 0)
+            msg = "the time-stepped solver stopped: " + msg + " (\"" + lesson.names[out.result.problemBodies[0]] + "\")";
+        throw LessonError(lesson.path, SourceLocation{}, "solver", msg);
+    }
+    return out;
+}
+
+}  // namespace
+
+LessonSolution solveLessonWith(const Lesson& lesson) {
+    const std::string& mode = lesson.solver.mode;
+    if (mode == "stepped") return runStepped(lesson, "the lesson (or --mode) asks for it");
+    const long moving = std::count_if(lesson.bodies.begin(), lesson.bodies.end(), [](const Body& b) { return !b.isStatic; });
+    if (mode == "auto" && moving > kAutoSteppedAbove) {
+        std::ostringstream why;
+        why << "auto: " << moving << " moving bodies, more than " << kAutoSteppedAbove
+            << ", are a scene for the time-stepped solver";
+        if (lesson.settings.duration) return runStepped(lesson, why.str());
+    }
+    if (mode == "exact") {
+        LessonSolution out;
+        out.result = solveLessonExact(lesson);
+        out.reason = "the lesson (or --mode) asks for it";
+        return out;
+    }
+    // auto: the exact solver wherever it can serve.
+    LessonSolution out;
+    out.result = simulate(lesson.bodies, lesson.settings);
+    const bool cannotModel = out.result.stop == StopReason::Stalled || out.result.stop == StopReason::TooManyEvents;
+    if (cannotModel && lesson.settings.duration)
+        return runStepped(lesson, "auto: the exact solver stopped (" + out.result.problem +
+                                      "), so the time-stepped solver runs the scene");
+    requireExactSolution(lesson, out.result);
+    out.reason = "auto: the exact solver can serve this scene";
+    return out;
+}
+
+SimulationResult solveLesson(const Lesson& lesson) { return solveLessonWith(lesson).result; }
+
+}  // namespace impulse

@@ -1,0 +1,34 @@
+// Which solver runs a lesson (its [solver] table, after the command line's overrides), and why.
+#pragma once
+
+#include <string>
+
+#include "lesson.hpp"
+#include "physics/stepped_settings.hpp"
+#include "physics/world.hpp"
+
+namespace impulse {
+
+// A lesson's solution and how it was obtained.
+struct LessonSolution {
+    SimulationResult result;
+    bool stepped = false;       // the time-stepped solver ran (else the exact one)
+    SteppedSettings settings;   // its settings, when stepped
+    std::string reason;         // why this solver: the lesson asked, or the rule `auto` applied
+};
+
+// The stepped solver's settings from a lesson's [solver] table (unset keys keep the defaults).
+SteppedSettings steppedSettingsFor(const LessonSolver& solver);
+
+// `auto` picks the stepped solver above this many moving bodies.
+constexpr int kAutoSteppedAbove = 50;
+
+// Runs the lesson with the solver its [solver] table chooses (see lessons/README.md):
+//  - "exact": the event-driven solver (errors as solveLessonExact);
+//  - "stepped": the time-stepped solver for the lesson's duration (required);
+//  - "auto": exact, unless more than kAutoSteppedAbove bodies move, or the exact solver stops at
+//    a contact it cannot model; then stepped, if the lesson has a duration.
+// Throws LessonError naming the file and key when the chosen solver cannot serve the lesson.
+LessonSolution solveLessonWith(const Lesson& lesson);
+
+}  // namespace impulse
