@@ -158,16 +158,20 @@ Vec2 Canvas::measure(const std::string& utf8, double size) const {
     return Vec2(w, font_.lineHeight() * scale);
 }
 
-void Canvas::text(const Vec2& topLeft, const std::string& utf8, double size, const Rgba& color) {
+void Canvas::text(const Vec2& topLeft, const std::string& utf8, double size, const Rgba& color, double angle) {
     const double scale = size / font_.bakeSize();
-    double penX = topLeft.x();
-    const double baseline = topLeft.y() + font_.ascent() * scale;
+    const double cosA = std::cos(angle), sinA = std::sin(angle);
+    double penX = 0;
+    const double baseline = font_.ascent() * scale;
     for (char32_t cp : decodeUtf8(utf8)) {
         const Glyph& g = font_.glyph(cp);
         if (g.x1 > g.x0) {
+            // The glyph's centre relative to the corner, turned with the text (the shader turns
+            // the glyph's own quad by the same angle).
             const Vec2 c(penX + 0.5 * (g.x0 + g.x1) * scale, baseline + 0.5 * (g.y0 + g.y1) * scale);
+            const Vec2 turned(cosA * c.x() - sinA * c.y(), sinA * c.x() + cosA * c.y());
             const Vec2 half(0.5 * (g.x1 - g.x0) * scale, 0.5 * (g.y1 - g.y0) * scale);
-            add(c, half, 0, kGlyph, 0, 0, color, {g.u0, g.v0, g.u1, g.v1});
+            add(topLeft + turned, half, angle, kGlyph, 0, 0, color, {g.u0, g.v0, g.u1, g.v1});
         }
         penX += g.advance * scale;
     }

@@ -37,7 +37,9 @@ public:
     // its end when `head` (for angular velocity).
     void arcArrow(const Vec2& c, double radius, double start, double sweep, double width, const Rgba& color);
     // Text with its top-left at `topLeft` (pixels), `size` = pixel height of the font's em.
-    void text(const Vec2& topLeft, const std::string& utf8, double size, const Rgba& color);
+    // `angle` turns it about that corner (radians clockwise on screen: -pi/2 reads upwards, for
+    // a chart's y label, and `topLeft` is then the bottom-left of the turned text).
+    void text(const Vec2& topLeft, const std::string& utf8, double size, const Rgba& color, double angle = 0);
     // Width and height of text as text() would draw it.
     Vec2 measure(const std::string& utf8, double size) const;
 
