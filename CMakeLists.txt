@@ -52,7 +52,8 @@ target_compile_definitions(impulse_lesson PRIVATE
 add_library(impulse_explain STATIC
   src/explain/format.cpp
   src/explain/solution_steps.cpp
-  src/explain/json_report.cpp)
+  src/explain/json_report.cpp
+  src/explain/time_series.cpp)
 target_link_libraries(impulse_explain PUBLIC impulse_lesson nlohmann_json::nlohmann_json)
 
 # render: lessons to frames through OSMesa. The only module that touches OpenGL.
@@ -118,6 +119,7 @@ add_executable(impulse
   src/cli/main.cpp
   src/cli/render_command.cpp
   src/cli/compare_command.cpp
+  src/cli/run_command.cpp
   src/cli/step_through.cpp)
 target_link_libraries(impulse PRIVATE impulse_explain impulse_render CLI11::CLI11)
 if(box2d_FOUND)

@@ -135,14 +135,7 @@ SimulationResult motionFor(const Lesson& lesson, RenderSettings& s, const Render
         const double t = std::strtod(job.still->c_str(), &e);
         if (e != job.still->c_str() && *e == '\0' && std::isfinite(t)) end = std::max(end, t);
     }
-    WorldSettings ws = lesson.settings;
-    ws.duration = end;
-    if (!(end > 0)) return first;
-    SimulationResult result = simulate(lesson.bodies, ws);
-    if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents)
-        throw RenderError("the motion cannot be computed up to t = " + std::to_string(end) + " s: " + result.problem +
-                          " (render a shorter range with --to)");
-    return result;
+    return motionUpTo(lesson, first, end);
 }
 
 }  // namespace

@@ -21,6 +21,17 @@ std::pair<double, double> defaultTimeRange(const SimulationResult& r, std::optio
     return {from, to};
 }
 
+SimulationResult motionUpTo(const Lesson& lesson, const SimulationResult& first, double end) {
+    WorldSettings ws = lesson.settings;
+    ws.duration = std::max(end, lesson.settings.duration.value_or(0.0));
+    if (!(*ws.duration > 0)) return first;
+    SimulationResult result = simulate(lesson.bodies, ws);
+    if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents)
+        throw RenderError("the motion cannot be computed up to t = " + std::to_string(*ws.duration) + " s: " +
+                          result.problem + " (choose a shorter range with --to)");
+    return result;
+}
+
 Timeline makeTimeline(const SimulationResult& r, const RenderSettings& s, std::optional<double> duration) {
     if (!(s.fps > 0) || !std::isfinite(s.fps)) throw RenderError("--fps must be greater than 0");
     if (!(s.slowMotion >= 1) || !std::isfinite(s.slowMotion)) throw RenderError("slow motion must be 1 or more");

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "lesson/lesson.hpp"
 #include "physics/world.hpp"
 #include "render_settings.hpp"
 
@@ -22,5 +23,11 @@ Timeline makeTimeline(const SimulationResult& result, const RenderSettings& s, s
 
 // The default time range, before any simulation beyond it is run (uses the first run).
 std::pair<double, double> defaultTimeRange(const SimulationResult& result, std::optional<double> duration);
+
+// The lesson's motion up to `end` (s), and at least to its duration: without a duration a lesson
+// stops at its first collision (`first`, its own run), so the run is extended to cover the range
+// shown, with every later collision. Throws RenderError when the exact solver cannot get there,
+// rather than drawing past the point where it stopped.
+SimulationResult motionUpTo(const Lesson& lesson, const SimulationResult& first, double end);
 
 }  // namespace impulse
