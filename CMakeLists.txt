@@ -53,7 +53,9 @@ add_library(impulse_explain STATIC
   src/explain/format.cpp
   src/explain/solution_steps.cpp
   src/explain/json_report.cpp
-  src/explain/time_series.cpp)
+  src/explain/time_series.cpp
+  src/explain/sheet_document.cpp
+  src/explain/exercise_sheet.cpp)
 target_link_libraries(impulse_explain PUBLIC impulse_lesson nlohmann_json::nlohmann_json)
 
 # render: lessons to frames through OSMesa. The only module that touches OpenGL.
@@ -120,6 +122,7 @@ add_executable(impulse
   src/cli/render_command.cpp
   src/cli/compare_command.cpp
   src/cli/run_command.cpp
+  src/cli/sheet_command.cpp
   src/cli/step_through.cpp)
 target_link_libraries(impulse PRIVATE impulse_explain impulse_render CLI11::CLI11)
 if(box2d_FOUND)

@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "run_process.hpp"
@@ -68,6 +69,27 @@ std::pair<int, int> pngSize(const std::string& path) {
         return v;
     };
     return {be(16), be(20)};
+}
+
+// A command that must fail: its exit code, and words its message on standard error must hold.
+struct FailureCase {
+    std::vector<std::string> args;
+    int code;
+    std::vector<std::string> words;
+};
+
+std::vector<RunResult> checkFailures(const std::vector<FailureCase>& cases) {
+    std::vector<RunResult> results;
+    for (const FailureCase& c : cases) {
+        std::string shown = "impulse";
+        for (const auto& a : c.args) shown += " " + a;
+        CAPTURE(shown);
+        results.push_back(impulse(c.args));
+        CAPTURE(results.back().err);
+        CHECK(results.back().code == c.code);
+        for (const auto& w : c.words) CHECK(has(results.back().err, w));
+    }
+    return results;
 }
 
 struct CsvRow {
@@ -157,12 +179,7 @@ TEST_CASE("run --csv FILE --plot FILE.png writes both; the plot is a 1280x720 PN
 
 TEST_CASE("run: bad input names the problem and exits non-zero") {
     Scratch s("run-bad");
-    struct Case {
-        std::vector<std::string> args;
-        int code;
-        std::vector<std::string> words;
-    };
-    const std::vector<Case> cases = {
+    const std::vector<FailureCase> cases = {
         {{"run", "head-on-elastic"}, 2, {"--csv", "--plot"}},
         {{"run", "no-such-lesson.toml", "--csv", "-"}, 1, {"no-such-lesson.toml"}},
         {{"run", "head-on-elastic", "--csv", s / "missing/m.csv"}, 1, {"cannot write", "missing/m.csv"}},
@@ -170,15 +187,150 @@ TEST_CASE("run: bad input names the problem and exits non-zero") {
         {{"run", "head-on-elastic", "--csv", "-", "--rate", "0"}, 2, {"--rate"}},
         {{"run", "head-on-elastic", "--csv", "-", "--from", "2", "--to", "1"}, 1, {"--from", "--to"}},
     };
-    for (const Case& c : cases) {
-        std::string shown = "impulse";
-        for (const auto& a : c.args) shown += " " + a;
-        CAPTURE(shown);
-        const RunResult r = impulse(c.args);
-        CAPTURE(r.err);
-        CHECK(r.code == c.code);
-        for (const auto& w : c.words) CHECK(has(r.err, w));
-        CHECK_FALSE(has(r.out, "t_s,body"));
-    }
+    for (const RunResult& r : checkFailures(cases)) CHECK_FALSE(has(r.out, "t_s,body"));
     CHECK(fs::is_empty(s.dir));
+}
+
+// ---------------------------------------------------------------------------------------------
+// impulse sheet
+//
+// The seed sheet's numbers (exercise 7.1: two 1 kg balls, v1 = (10, 0), n at 30 degrees, e = 0.5;
+// exercise 7.2: two 2 m boxes of 1 kg, corner at r1 = (1, -0.5), r2 = (-sqrt 2, 0)), at the
+// sheets' 4 significant figures.
+
+namespace {
+
+// The line of the sheet that holds `start`, or "" if none does.
+std::string lineWith(const std::string& text, const std::string& start) {
+    const size_t at = text.find(start);
+    if (at == std::string::npos) return "";
+    const size_t begin = text.rfind('\n', at) + 1, end = text.find('\n', at);
+    return text.substr(begin, end - begin);
+}
+
+void checkHasAll(const std::string& text, const std::string& where, const std::vector<std::string>& parts) {
+    for (const auto& p : parts) CHECK_MESSAGE(has(text, p), where << " lacks '" << p << "'");
+}
+
+// The pdflatex on PATH, or "" when there is none.
+std::string pdflatex() {
+    for (std::istringstream path(std::getenv("PATH") ? std::getenv("PATH") : ""); !path.eof();) {
+        std::string dir;
+        std::getline(path, dir, ':');
+        const fs::path exe = fs::path(dir) / "pdflatex";
+        if (!dir.empty() && access(exe.c_str(), X_OK) == 0) return exe.string();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST_CASE("sheet 7.1 (Markdown): the seed's steps and numbers, GitHub math, and its figures") {
+    Scratch s("sheet71");
+    const RunResult r = impulse({"sheet", "7.1", "--out", s.dir.string()});
+    CAPTURE(r.err);
+    REQUIRE(r.code == 0);
+    const std::string md = fileText(s / "7.1-oblique-balls.md");
+    checkHasAll(md, "7.1 sheet",
+                {"# Exercise 7.1", "In which direction and with what speed", "## Given", "$e = 0.5$",
+                 "### The line of action", "### Method 1: the local frame", "### Method 2: the impulse j",
+                 "### Velocities after the collision", "### Conservation check", "$$\n",
+                 "(7.1-oblique-balls-question.png)", "(7.1-oblique-balls-impact.png)"});
+    // n = (cos 30, sin 30), p = (-sin 30, cos 30).
+    CHECK(has(lineWith(md, "n = \\begin{pmatrix}"), "0.866 \\\\ 0.5"));
+    CHECK(has(lineWith(md, "n = \\begin{pmatrix}"), "p = n_\\perp = \\begin{pmatrix} -0.5 \\\\ 0.866"));
+    // Method 1: v1n- = 10 cos 30 = 8.66, v1p- = -10 sin 30 = -5; v1n+ = (1 - e)/2 v1n- = 2.165,
+    // v2n+ = (1 - (1 - e)/2) v1n- = 6.495.
+    CHECK(has(lineWith(md, "v^n_{1-} &= v_{1-} \\cdot n"), "8.66"));
+    CHECK(has(lineWith(md, "v^n_{1-} &= v_{1-} \\cdot n"), "-5"));
+    CHECK(has(lineWith(md, "v^n_{1+} &= 2.165"), "v^p_{1+} &= -5"));
+    CHECK(has(md, "v^n_{2+} &= 6.495"));
+    // Method 2: j = -(1 + e) (v1- . n) / (1/m1 + 1/m2) = -7.5 cos 30 = -6.495.
+    CHECK(has(md, "-(1 + 0.5) \\times 8.66"));
+    CHECK(has(md, "j = \\frac{-12.99}{2} = -6.495"));
+    // v1+ = (4.375, -3.2476), v2+ = (5.625, 3.2476).
+    const std::string v1 = lineWith(md, "v_{1+} &= v_{1-} + \\frac{j}{m_1}");
+    const std::string v2 = lineWith(md, "v_{2+} &= v_{2-} - \\frac{j}{m_2}");
+    CHECK(has(v1, "\\begin{pmatrix} 4.375 \\\\ -3.248 \\end{pmatrix}"));
+    CHECK(has(v2, "\\begin{pmatrix} 5.625 \\\\ 3.248 \\end{pmatrix}"));
+    // A frictionless pair of balls: nothing about rotation.
+    CHECK_FALSE(has(md, "omega"));
+    CHECK(pngSize(s / "7.1-oblique-balls-question.png") == std::pair{1280, 720});
+    CHECK(pngSize(s / "7.1-oblique-balls-impact.png") == std::pair{1280, 720});
+}
+
+TEST_CASE("sheet 7.2 --format tex: the seed's numbers, and it compiles with pdflatex (when installed)") {
+    Scratch s("sheet72");
+    const RunResult r = impulse(
+        {"sheet", std::string(IMPULSE_LESSONS_DIR) + "/7.2-spinning-boxes.toml", "--format", "tex", "--out", s.dir.string()});
+    CAPTURE(r.err);
+    REQUIRE(r.code == 0);
+    const std::string tex = fileText(s / "7.2-spinning-boxes.tex");
+    checkHasAll(tex, "7.2 sheet",
+                {"\\documentclass", "\\begin{document}", "\\end{document}", "Exercise 7.2",
+                 "\\includegraphics[width=\\linewidth]{7.2-spinning-boxes-question.png}"});
+    // r1 = (1, -0.5), r2 = (-sqrt 2, 0).
+    CHECK(has(lineWith(tex, "r_1 &= "), "\\begin{pmatrix} 1 \\\\ -0.5 \\end{pmatrix}"));
+    CHECK(has(lineWith(tex, "r_1 &= "), "\\begin{pmatrix} -1.414 \\\\ 0 \\end{pmatrix}"));
+    // Numerator -(1 + 0.5)(10 + 5 sqrt 2) = -25.61; denominator 1 + 1 + 3/8 + 0 = 2.375.
+    CHECK(has(tex, "= -25.61\\,\\mathrm{m/s}"));
+    CHECK(has(lineWith(tex, "[(I_1^{-1}(r_1 \\times n)) \\times r_1] \\cdot n &="), "= 0.375"));
+    CHECK(has(tex, "= 1 + 1 + 0.375 + 0 = 2.375"));
+    // j = -10.7817, v1 = (-0.7817, 0), w1 = -8.0863, v2 = (3.7107, 7.0711), w2 = 5.
+    CHECK(has(tex, "j = \\frac{-25.61}{2.375} = -10.78"));
+    CHECK(has(lineWith(tex, "v_{1+} &= v_{1-}"), "\\begin{pmatrix} -0.7817 \\\\ 0 \\end{pmatrix}"));
+    CHECK(has(lineWith(tex, "v_{2+} &= v_{2-}"), "\\begin{pmatrix} 3.711 \\\\ 7.071 \\end{pmatrix}"));
+    CHECK(has(lineWith(tex, "\\omega_{1+} &="), "= -8.086"));
+    CHECK(has(lineWith(tex, "\\omega_{2+} &="), "= 5\\,\\mathrm{rad/s}"));
+
+    const std::string latex = pdflatex();
+    if (latex.empty()) {
+        MESSAGE("pdflatex is not installed: the compile check of the LaTeX sheet is skipped");
+        return;
+    }
+    impulse_tests::RunOptions o;
+    o.cwd = s.dir.string();
+    o.timeoutSeconds = 60;
+    const RunResult tex2pdf =
+        impulse_tests::runProcess(latex, {"-interaction=nonstopmode", "-halt-on-error", "7.2-spinning-boxes.tex"}, o);
+    CAPTURE(tex2pdf.out.substr(tex2pdf.out.size() > 3000 ? tex2pdf.out.size() - 3000 : 0));
+    CHECK(tex2pdf.code == 0);
+    CHECK(fs::file_size(s / "7.2-spinning-boxes.pdf") > 1000);
+}
+
+TEST_CASE("sheet --no-solution: a handout with the question, figure and data, and none of the answers") {
+    Scratch s("handout");
+    // The answers (v1+, v2+, their n components, j; for 7.2 also the numerator), but not given data:
+    // 7.2's v2+ keeps its y component 7.071, which the data table gives.
+    for (const auto& [lesson, file, format, answers] :
+         {std::tuple{"7.1", "7.1-oblique-balls", "md", std::vector<std::string>{"4.375", "3.248", "5.625", "6.495", "2.165"}},
+          std::tuple{"7.2", "7.2-spinning-boxes", "tex",
+                     std::vector<std::string>{"10.78", "0.7817", "8.086", "3.711", "25.61"}}}) {
+        CAPTURE(lesson);
+        const RunResult r = impulse({"sheet", lesson, "--no-solution", "--format", format, "--out", s.dir.string()});
+        CAPTURE(r.err);
+        REQUIRE(r.code == 0);
+        const std::string text = fileText(s / (std::string(file) + "-handout." + format));
+        CHECK(has(text, "Exercise 7."));
+        CHECK(has(text, "Given"));
+        CHECK(has(text, "e = 0.5"));
+        CHECK(has(text, std::string(file) + "-question.png"));
+        CHECK_FALSE(has(text, "Solution"));
+        for (const auto& a : answers) CHECK_MESSAGE(!has(text, a), "the handout gives away " << a);
+        CHECK(pngSize(s / (std::string(file) + "-question.png")) == std::pair{1280, 720});
+        CHECK_FALSE(fs::exists(s / (std::string(file) + "-impact.png")));
+    }
+}
+
+TEST_CASE("sheet: bad input names the problem and exits non-zero") {
+    Scratch s("sheet-bad");
+    { std::ofstream(s / "a-file") << "x"; }
+    const std::vector<FailureCase> cases = {
+        {{"sheet", "no-such-lesson.toml", "--out", s / "out"}, 1, {"no-such-lesson.toml"}},
+        {{"sheet", "7.1", "--out", s / "a-file/sub"}, 1, {"a-file/sub"}},
+        {{"sheet", "7.1", "--format", "docx", "--out", s / "out"}, 2, {"--format", "docx"}},
+        {{"sheet", "7.1"}, 2, {"--out"}},
+    };
+    checkFailures(cases);
+    CHECK_FALSE(fs::exists(s / "out"));
 }

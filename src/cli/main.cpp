@@ -17,6 +17,7 @@
 #include "compare_command.hpp"
 #include "render_command.hpp"
 #include "run_command.hpp"
+#include "sheet_command.hpp"
 #include "step_through.hpp"
 
 using namespace impulse;
@@ -100,7 +101,8 @@ int main(int argc, char** argv) {
     app.footer("Examples:\n  impulse solve lessons/7.1-oblique-balls.toml\n  impulse step 7.2\n"
                "  impulse solve 7.1 --json\n  impulse validate lessons/*.toml\n"
                "  impulse render lessons/7.2-spinning-boxes.toml --out frames\n  impulse compare 7.1 --hz 120\n"
-               "  impulse lessons\n  impulse run head-on-elastic --csv motion.csv --plot energy.png");
+               "  impulse lessons\n  impulse run head-on-elastic --csv motion.csv --plot energy.png\n"
+               "  impulse sheet 7.2 --format tex --out sheets");
     Options o;
 
     CLI::App* solveCmd = app.add_subcommand("solve", "Print the worked solution of a lesson, as the exercise sheet does");
@@ -133,18 +135,20 @@ int main(int argc, char** argv) {
     CLI::App* compareCmd = addCompareCommand(app, compareOptions);
     RunCommandOptions runOptions;
     CLI::App* runCmd = addRunCommand(app, runOptions);
+    SheetOptions sheetOptions;
+    CLI::App* sheetCmd = addSheetCommand(app, sheetOptions);
 
     app.add_subcommand("lessons", "List the bundled lessons with their titles")
         ->footer("Example:\n  impulse lessons");
 
     // CLI11 would only say "a subcommand is required" for a misspelt one: name it instead.
     if (argc > 1 && argv[1][0] != '-') {
-        const std::vector<std::string> commands = {"solve", "step", "validate", "render", "compare", "lessons", "run"};
+        const std::vector<std::string> commands = {"solve", "step", "validate", "render", "compare", "lessons", "run", "sheet"};
         const std::string word = argv[1];
         if (std::find(commands.begin(), commands.end(), word) == commands.end()) {
             std::cerr << "impulse: unknown command '" << word << "'";
             if (auto s = closestMatch(word, commands)) std::cerr << "; did you mean '" << *s << "'?";
-            std::cerr << "\nCommands: solve, step, validate, render, compare, lessons, run. Run 'impulse --help' for more.\n";
+            std::cerr << "\nCommands: solve, step, validate, render, compare, lessons, run, sheet. Run 'impulse --help' for more.\n";
             return kUsageError;
         }
     }
@@ -167,6 +171,7 @@ int main(int argc, char** argv) {
         if (renderCmd->parsed()) return runRender(renderOptions, argv0);
         if (compareCmd->parsed()) return runCompare(compareOptions, argv0);
         if (runCmd->parsed()) return runRun(runOptions, argv0);
+        if (sheetCmd->parsed()) return runSheet(sheetOptions, argv0);
         return listLessons(argv0);
     } catch (const LessonError& e) {
         std::cerr << e.what() << "\n";

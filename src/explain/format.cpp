@@ -23,4 +23,10 @@ std::string num(double x, const std::string& unit) { return num(x) + " " + unit;
 
 std::string vec(const Vec2& v, const std::string& unit) { return vec(v) + " " + unit; }
 
+double degreesInRange(double radians) {
+    double d = std::remainder(radians * 180.0 / M_PI, 360.0);
+    if (d <= -180.0) d += 360.0;
+    return d;
+}
+
 }  // namespace impulse

@@ -15,4 +15,8 @@ std::string vec(const Vec2& v);
 std::string num(double x, const std::string& unit);
 std::string vec(const Vec2& v, const std::string& unit);
 
+// An angle in degrees in (-180, 180]: a body that has turned several times is shown at its
+// current orientation.
+double degreesInRange(double radians);
+
 }  // namespace impulse

@@ -13,23 +13,7 @@ std::string shapeText(const Body& b) {
     return "box " + num(x.width) + " x " + num(x.height) + " m";
 }
 
-// In (-180, 180]: a body that has turned several times is shown at its current orientation.
-std::string degrees(double radians) {
-    double d = std::remainder(radians * 180.0 / M_PI, 360.0);
-    if (d <= -180.0) d += 360.0;
-    return num(d) + " deg";
-}
-
-std::string featureText(ContactFeature f, const std::string& n1, const std::string& n2) {
-    switch (f) {
-        case ContactFeature::CircleCircle: return "the two round surfaces touch on the line of centres";
-        case ContactFeature::CircleOnFace: return "a ball against a flat face";
-        case ContactFeature::CircleOnCorner: return "a ball against a corner";
-        case ContactFeature::CornerOfBody1: return "a corner of " + n1 + " against a face of " + n2;
-        case ContactFeature::CornerOfBody2: return "a corner of " + n2 + " against a face of " + n1;
-    }
-    return "";
-}
+std::string degrees(double radians) { return num(degreesInRange(radians)) + " deg"; }
 
 class SolutionWriter {
 public:
@@ -135,7 +119,7 @@ private:
         }
         {
             SolutionStep& s = step(tag + "the line of action");
-            if (c.pointCount == 1) s.lines.push_back("Contact: " + featureText(c.points[0].feature, n1, n2) + ".");
+            if (c.pointCount == 1) s.lines.push_back("Contact: " + contactDescription(c.points[0].feature, n1, n2) + ".");
             if (c.pointCount == 2)
                 s.lines.push_back("Face on face: two contact points, " + vec(c.points[0].point, "m") + " and " +
                                   vec(c.points[1].point, "m") + ", solved together.");
@@ -348,6 +332,17 @@ private:
 };
 
 }  // namespace
+
+std::string contactDescription(ContactFeature f, const std::string& n1, const std::string& n2) {
+    switch (f) {
+        case ContactFeature::CircleCircle: return "the two round surfaces touch on the line of centres";
+        case ContactFeature::CircleOnFace: return "a ball against a flat face";
+        case ContactFeature::CircleOnCorner: return "a ball against a corner";
+        case ContactFeature::CornerOfBody1: return "a corner of " + n1 + " against a face of " + n2;
+        case ContactFeature::CornerOfBody2: return "a corner of " + n2 + " against a face of " + n1;
+    }
+    return "";
+}
 
 std::vector<SolutionStep> workedSolution(const Lesson& lesson, const SimulationResult& result) {
     return SolutionWriter(lesson, result).write();

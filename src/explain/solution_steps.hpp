@@ -16,6 +16,9 @@ struct SolutionStep {
 
 std::vector<SolutionStep> workedSolution(const Lesson& lesson, const SimulationResult& result);
 
+// How the bodies touch, in words ("a corner of box 2 against a face of box 1").
+std::string contactDescription(ContactFeature feature, const std::string& name1, const std::string& name2);
+
 // The whole solution as text (steps separated by blank lines).
 std::string solutionText(const std::vector<SolutionStep>& steps);
 
