@@ -55,7 +55,8 @@ add_library(impulse_explain STATIC
   src/explain/json_report.cpp
   src/explain/time_series.cpp
   src/explain/sheet_document.cpp
-  src/explain/exercise_sheet.cpp)
+  src/explain/exercise_sheet.cpp
+  src/explain/quiz_questions.cpp)
 target_link_libraries(impulse_explain PUBLIC impulse_lesson nlohmann_json::nlohmann_json)
 
 # render: lessons to frames through OSMesa. The only module that touches OpenGL.
@@ -123,6 +124,7 @@ add_executable(impulse
   src/cli/compare_command.cpp
   src/cli/run_command.cpp
   src/cli/sheet_command.cpp
+  src/cli/quiz.cpp
   src/cli/step_through.cpp)
 target_link_libraries(impulse PRIVATE impulse_explain impulse_render CLI11::CLI11)
 if(box2d_FOUND)

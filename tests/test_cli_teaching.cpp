@@ -334,3 +334,75 @@ TEST_CASE("sheet: bad input names the problem and exits non-zero") {
     checkFailures(cases);
     CHECK_FALSE(fs::exists(s / "out"));
 }
+
+// ---------------------------------------------------------------------------------------------
+// impulse step --quiz, driven through a pipe. Answers from the seed sheet: 7.1 v1' = (4.375,
+// -3.2476), v2' = (5.625, 3.2476); 7.2 v1 = (-0.7817, 0), w1 = -8.0863, v2 = (3.7107, 7.0711),
+// w2 = 5. Right within 1% of the answer or 0.01 (the default tolerance).
+
+namespace {
+size_t count(const std::string& text, const std::string& part) {
+    size_t n = 0;
+    for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+    return n;
+}
+}  // namespace
+
+TEST_CASE("step --quiz: the seed's answers are right, then the worked solution follows") {
+    for (const std::string input : {"4.375 -3.2476\n5.625 3.2476\n", "(4.37, -3.25)\n5.625, 3.25\n"}) {
+        CAPTURE(input);
+        const RunResult r = impulse({"step", "7.1", "--quiz"}, input);
+        CAPTURE(r.out);
+        CHECK(r.code == 0);
+        CHECK(count(r.out, ": right") == 4);
+        CHECK(has(r.out, "Score: 4 of 4 components right"));
+        CHECK(has(r.out, "Step 1/"));
+        CHECK(r.out.find("Score:") < r.out.find("Step 1/"));
+    }
+    const RunResult spins = impulse({"step", "7.2", "--quiz"}, "-0.7817 0\n-8.0863\n3.7107 7.0711\n5\n");
+    CAPTURE(spins.out);
+    CHECK(has(spins.out, "w1+ in rad/s"));
+    CHECK(has(spins.out, "w2+ in rad/s"));
+    CHECK(has(spins.out, "Score: 6 of 6 components right"));
+}
+
+TEST_CASE("step --quiz: a wrong component is named with how far off it is; --tolerance widens what counts") {
+    const RunResult r = impulse({"step", "7.1", "--quiz"}, "4 -3.2476\n5.625 3.5\n");
+    CAPTURE(r.out);
+    CHECK(r.code == 0);
+    // 4 - 4.375 = -0.375, 8.6% low; 3.5 - 3.2476 = +0.2524.
+    CHECK(has(r.out, "vx = 4: off by -0.375 m/s (the answer is 4.375 m/s; 8.571% too low)"));
+    CHECK(has(r.out, "vy = 3.5: off by +0.2524 m/s (the answer is 3.248 m/s"));
+    CHECK(has(r.out, "Score: 2 of 4 components right"));
+    // Within 10%: |4 - 4.375| = 0.375 <= 0.4375, |3.5 - 3.2476| = 0.25 <= 0.325.
+    const RunResult wide = impulse({"step", "7.1", "--quiz", "--tolerance", "0.1"}, "4 -3.2476\n5.625 3.5\n");
+    CHECK(has(wide.out, "Score: 4 of 4 components right"));
+    CHECK(has(wide.out, "within 10% of the answer"));
+}
+
+TEST_CASE("step --quiz: unreadable answers are asked again; the end of input ends the quiz, not the solution") {
+    const RunResult r = impulse({"step", "7.1", "--quiz"}, "four\n4.375\n4.375 -3.2476\n");
+    CAPTURE(r.out);
+    CHECK(r.code == 0);
+    CHECK(has(r.out, "could not read 'four': give 2 numbers"));
+    CHECK(has(r.out, "could not read '4.375': give 2 numbers"));
+    CHECK(count(r.out, ": right") == 2);
+    CHECK(has(r.out, "end of input"));
+    CHECK(has(r.out, "Score: 2 of 2 components right"));
+    CHECK(has(r.out, "Step 1/"));
+    const RunResult none = impulse({"step", "7.1", "--quiz"}, "");
+    CHECK(none.code == 0);
+    CHECK(has(none.out, "Score: 0 of 0"));
+    CHECK(impulse({"step", "7.1", "--quiz", "--tolerance", "-1"}).code == 2);
+}
+
+TEST_CASE("run, sheet and step --quiz: --help explains them with examples") {
+    for (const auto& [args, words] :
+         {std::pair{std::vector<std::string>{"run", "--help"}, std::vector<std::string>{"--csv", "--rate", "--plot", "Examples:\n  impulse run"}},
+          std::pair{std::vector<std::string>{"sheet", "--help"}, std::vector<std::string>{"--format", "--no-solution", "Examples:\n  impulse sheet"}},
+          std::pair{std::vector<std::string>{"step", "--help"}, std::vector<std::string>{"--quiz", "--tolerance", "impulse step 7.2 --quiz"}}}) {
+        const RunResult r = impulse(args);
+        CHECK(r.code == 0);
+        for (const auto& w : words) CHECK_MESSAGE(has(r.out, w), args[0] << " --help lacks '" << w << "'");
+    }
+}

@@ -18,6 +18,7 @@
 #include "render_command.hpp"
 #include "run_command.hpp"
 #include "sheet_command.hpp"
+#include "quiz.hpp"
 #include "step_through.hpp"
 
 using namespace impulse;
@@ -43,9 +44,10 @@ int solve(const Options& o, const std::string& argv0) {
     return 0;
 }
 
-int step(const Options& o, const std::string& argv0) {
+int step(const Options& o, const QuizSettings& quiz, const std::string& argv0) {
     const Lesson lesson = loadLesson(resolveLessonArgument(o.lesson, argv0));
     const SimulationResult result = solveLesson(lesson);
+    if (quiz.enabled) runQuiz(quizQuestions(lesson, result), std::cin, std::cout, quiz, !isatty(STDIN_FILENO));
     stepThrough(workedSolution(lesson, result), std::cin, std::cout, o.interactive || isatty(STDIN_FILENO));
     return 0;
 }
@@ -119,9 +121,14 @@ int main(int argc, char** argv) {
     stepCmd->add_option("LESSON", o.lesson, "Lesson file (.toml) or bundled lesson name")->required();
     stepCmd->add_flag("--interactive", o.interactive,
                       "Ask after each step even when standard input is not a terminal");
+    QuizSettings quiz;
+    addQuizOptions(*stepCmd, quiz);
     stepCmd->footer("Keys: Enter or n = next step, b = back, q = quit.\n"
                     "When standard input is not a terminal, every step is printed and impulse exits.\n"
-                    "Example:\n  impulse step lessons/7.1-oblique-balls.toml");
+                    "--quiz first asks for the velocities (and spins) after the first collision, one line each,\n"
+                    "from the keyboard or a pipe, and says which components are off and by how much.\n"
+                    "Example:\n  impulse step lessons/7.1-oblique-balls.toml\n"
+                    "  impulse step 7.2 --quiz\n  printf '4.4 -3.2\\n5.6 3.2\\n' | impulse step 7.1 --quiz --tolerance 0.02");
 
     CLI::App* validateCmd = app.add_subcommand("validate", "Check lesson files without printing a solution");
     validateCmd->add_option("LESSON", o.lessons, "Lesson files")->required();
@@ -166,7 +173,7 @@ int main(int argc, char** argv) {
     const std::string argv0 = argv[0];
     try {
         if (solveCmd->parsed()) return solve(o, argv0);
-        if (stepCmd->parsed()) return step(o, argv0);
+        if (stepCmd->parsed()) return step(o, quiz, argv0);
         if (validateCmd->parsed()) return validate(o, argv0);
         if (renderCmd->parsed()) return runRender(renderOptions, argv0);
         if (compareCmd->parsed()) return runCompare(compareOptions, argv0);
