@@ -1,0 +1,83 @@
+// Exercise sheets, time series and quiz questions format the solver's records; they must never
+// recompute physics. Each test hands them a record with values no solver would produce for the
+// lesson's bodies: if anything were recomputed, the physical values would show instead.
+#include <doctest/doctest.h>
+
+#include "explain/exercise_sheet.hpp"
+#include "explain/quiz_questions.hpp"
+#include "explain/sheet_document.hpp"
+#include "explain/time_series.hpp"
+
+using namespace impulse;
+
+namespace {
+const std::string kDir = IMPULSE_LESSONS_DIR;
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+}  // namespace
+
+TEST_CASE("the sheet prints the collision record it is given, in both formats") {
+    const Lesson lesson = loadLesson(kDir + "/7.2-spinning-boxes.toml");
+    SimulationResult r = solveLesson(lesson);
+    CollisionRecord& c = r.collisions[0];
+    c.points[0].numerator = -123.4;
+    c.points[0].angular1 = 0.7777;
+    c.points[0].j = c.impulse = -55.55;
+    c.after[0].angularVelocity = -17.5;
+    c.after[1].angularVelocity = 42.42;
+    c.after[0].velocity = Vec2(31.25, -0.125);
+    const SheetDocument doc = exerciseSheet(lesson, r, SheetSettings{});
+    for (const std::string& text : {markdownSheet(doc), latexSheet(doc)}) {
+        CHECK(has(text, "= -123.4\\,\\mathrm{m/s}"));
+        CHECK(has(text, "= 0.7777"));
+        CHECK(has(text, "= -55.55\\,\\mathrm{N\\,s}"));
+        CHECK(has(text, "= 42.42\\,\\mathrm{rad/s}"));
+        CHECK(has(text, "= -17.5\\,\\mathrm{rad/s}"));
+        CHECK(has(text, "\\begin{pmatrix} 31.25 \\\\ -0.125 \\end{pmatrix}"));
+        CHECK_FALSE(has(text, "-10.78"));
+        CHECK_FALSE(has(text, "-8.086"));
+    }
+}
+
+TEST_CASE("sheet text is escaped for each format; math is left alone") {
+    SheetDocument doc;
+    doc.title = "50% of a_b & c #1";
+    doc.paragraph(line().t("speed ").m("v_{1+} = 4 \\times 2").t(" [m/s] *not* emphasis"));
+    doc.preformatted({"  j = -(1 + e) x 3"});
+    const std::string md = markdownSheet(doc), tex = latexSheet(doc);
+    CHECK(has(md, "# 50% of a\\_b & c #1"));
+    CHECK(has(md, "speed $v_{1+} = 4 \\times 2$ \\[m/s\\] \\*not\\* emphasis"));
+    CHECK(has(md, "```text\n  j = -(1 + e) x 3\n```"));
+    CHECK(has(tex, "\\section*{50\\% of a\\_b \\& c \\#1}"));
+    CHECK(has(tex, "speed $v_{1+} = 4 \\times 2$ [m/s] *not* emphasis"));
+    CHECK(has(tex, "\\begin{verbatim}\n  j = -(1 + e) x 3\n\\end{verbatim}"));
+}
+
+TEST_CASE("before_impact rows take the velocities the collision record took in") {
+    const Lesson lesson = loadLesson(kDir + "/head-on-elastic.toml");
+    SimulationResult r = solveLesson(lesson);
+    r.collisions[0].before[0].velocity = Vec2(7.125, 0.5);
+    TimeSeriesSettings s;
+    s.to = 1;
+    s.rate = 2;
+    const std::vector<TimeSample> samples = sampleMotion(r, s);
+    // 0, 0.5 and 1 s, and the impact at 1/3 s before and after.
+    REQUIRE(samples.size() == 5);
+    CHECK(samples[1].kind == SampleKind::BeforeImpact);
+    CHECK(samples[1].bodies[0].velocity == Vec2(7.125, 0.5));
+    CHECK(samples[2].kind == SampleKind::AfterImpact);
+    CHECK(has(timeSeriesCsv(lesson, r, samples), ",heavy ball,"));
+    CHECK_THROWS_AS(sampleMotion(r, TimeSeriesSettings{0, 1, 0}), std::invalid_argument);
+    CHECK_THROWS_AS(sampleMotion(r, TimeSeriesSettings{1, 0, 60}), std::invalid_argument);
+}
+
+TEST_CASE("quiz answers come from the first collision record; static bodies are not asked about") {
+    const Lesson lesson = loadLesson(kDir + "/ball-on-wall.toml");
+    SimulationResult r = solveLesson(lesson);
+    CollisionRecord& c = r.collisions[0];
+    const int moving = lesson.bodies[size_t(c.body1)].isStatic ? 1 : 0;
+    c.after[size_t(moving)].velocity = Vec2(1.5, -2.25);
+    const std::vector<QuizQuestion> q = quizQuestions(lesson, r);
+    REQUIRE(q.size() == 1);  // no rotation in this lesson, and the wall does not move
+    CHECK(q[0].answers == std::vector<double>{1.5, -2.25});
+    CHECK(q[0].components == std::vector<std::string>{"vx", "vy"});
+}
