@@ -101,6 +101,7 @@ add_library(impulse_render STATIC
   src/render/video_pipe.cpp
   src/render/render_job.cpp
   src/render/chart.cpp
+  src/render/energy_chart.cpp
   ${IMPULSE_GENERATED}/embedded_shaders.hpp.stamp
   ${IMPULSE_GENERATED}/embedded_assets.hpp.stamp)
 target_include_directories(impulse_render PRIVATE ${IMPULSE_GENERATED})

@@ -941,3 +941,50 @@ TEST_CASE("a spinning body gets its curved spin arrow above it, a still one none
         else CHECK(d > 60);          // box 1 does not
     }
 }
+
+// =============================================================================================
+TEST_CASE("the energy_plot inset draws kinetic energy up to the frame's time, flat for an elastic collision") {
+    // head-on-elastic, rendered from 0 to 1 s: its kinetic energy is 2*2^2/2 + 1*1^2/2 = 4.5 J
+    // before and after the impact (e = 1), so the inset's energy line is horizontal, and it
+    // runs from t = 0 to the frame's time: about 4 times as long at 0.8 s as at 0.2 s.
+    const Lesson lesson = loadLesson(lessonPath("head-on-elastic.toml"));
+    RenderSettings s = smallSettings(lesson, 1280, 720, 30, 0.0, 1.0);
+    const Rgb energy = lightPalette()["spin"];  // the inset draws kinetic energy in the spin colour
+    struct Run {
+        int x0 = 1 << 30, x1 = -1, y0 = 1 << 30, y1 = -1;
+    };
+    // Runs of columns holding that colour in the top right, where the inset sits, left to right:
+    // the energy line, then the legend's sample of it.
+    const auto runs = [&](const Image& img) {
+        std::vector<Run> out;
+        bool open = false;
+        for (int x = int(0.6 * img.width); x < img.width; ++x) {
+            bool any = false;
+            for (int y = 0; y < int(0.4 * img.height); ++y)
+                if (distance(img.raw(x, y), energy) <= 12) {
+                    if (!open) out.push_back({}), open = true;
+                    Run& r = out.back();
+                    any = true, r.x0 = std::min(r.x0, x), r.x1 = std::max(r.x1, x);
+                    r.y0 = std::min(r.y0, y), r.y1 = std::max(r.y1, y);
+                }
+            open = open && any;
+        }
+        return out;
+    };
+    const auto still = [&](double t) {
+        RenderJob job = jobIn(temp().fresh("energy-plot"));
+        job.still = std::to_string(t);
+        return loadPng(render(lesson, s, job).files.at(0));
+    };
+    CHECK(runs(still(0.8)).empty());  // without the overlay nothing there has that colour
+    s.overlays.energyPlot = true;
+    const std::vector<Run> early = runs(still(0.2)), late = runs(still(0.8));
+    REQUIRE(early.size() == 2);
+    REQUIRE(late.size() == 2);
+    for (const Run& line : {early[0], late[0]}) CHECK(line.y1 - line.y0 <= 3);  // flat
+    CHECK(std::abs(early[0].y0 - late[0].y0) <= 1);                             // same energy
+    CHECK(std::abs(early[0].x0 - late[0].x0) <= 1);                             // both from t = 0
+    const double ratio = double(late[0].x1 - late[0].x0) / double(early[0].x1 - early[0].x0);
+    CHECK(ratio == doctest::Approx(4.0).epsilon(0.1));
+    CHECK(early[1].x0 == late[1].x0);  // the legend stays put
+}

@@ -26,7 +26,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
     cmd->add_option("--theme", o.theme, "light (default), dark, or a theme file like assets/theme-light.toml");
     cmd->add_option("--show", o.show,
                     "Overlays to switch on, comma-separated: velocity, momentum, spin, contact, normal, impulse, "
-                    "centre_of_mass, labels, time, energy")
+                    "centre_of_mass, labels, time, energy, energy_plot (an inset chart of kinetic energy and momentum)")
         ->delimiter(',');
     cmd->add_option("--hide", o.hide, "Overlays to switch off (same names)")->delimiter(',');
     cmd->add_option("--slow-motion", o.slowMotion, "Slow lesson time down by this factor near each impact");

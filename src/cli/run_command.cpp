@@ -8,6 +8,7 @@
 #include "explain/time_series.hpp"
 #include "lesson/bundled_lessons.hpp"
 #include "render/chart.hpp"
+#include "render/energy_chart.hpp"
 #include "render/render_error.hpp"
 #include "render/timeline.hpp"
 
@@ -36,20 +37,12 @@ CLI::App* addRunCommand(CLI::App& app, RunCommandOptions& o) {
 
 namespace {
 
+// The samples' instants and states, in the form the chart series take.
 std::vector<ChartSeries> energyAndMomentum(const std::vector<TimeSample>& samples, bool rotation) {
-    ChartSeries ke{"kinetic energy (J)", {}, {}, true, false};
-    ChartSeries px{"momentum x (kg m/s)", {}, {}, true, false};
-    ChartSeries py{"momentum y (kg m/s)", {}, {}, true, false};
-    for (const TimeSample& s : samples) {
-        const Vec2 p = totalMomentum(s);
-        for (ChartSeries* c : {&ke, &px, &py}) c->x.push_back(s.time);
-        ke.y.push_back(totalKineticEnergy(s, rotation));
-        px.y.push_back(p.x());
-        py.y.push_back(p.y());
-    }
-    // A handful of samples reads better with each one marked.
-    for (ChartSeries* c : {&ke, &px, &py}) c->points = samples.size() <= 40;
-    return {ke, px, py};
+    std::vector<double> times;
+    std::vector<std::vector<Body>> states;
+    for (const TimeSample& s : samples) times.push_back(s.time), states.push_back(s.bodies);
+    return energyMomentumSeries(times, states, rotation);
 }
 
 }  // namespace

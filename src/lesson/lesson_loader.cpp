@@ -33,7 +33,8 @@ const std::vector<std::string>& lessonRenderKeys() {
 
 const std::vector<std::string>& lessonOverlayNames() {
     static const std::vector<std::string> names = {"velocity", "momentum",       "spin",   "contact", "normal",
-                                                   "impulse",  "centre_of_mass", "labels", "time",    "energy"};
+                                                   "impulse",  "centre_of_mass", "labels", "time",    "energy",
+                                                   "energy_plot"};
     return names;
 }
 

@@ -42,6 +42,7 @@ public:
     void text(const Vec2& topLeft, const std::string& utf8, double size, const Rgba& color, double angle = 0);
     // Width and height of text as text() would draw it.
     Vec2 measure(const std::string& utf8, double size) const;
+    const FontAtlas& font() const { return font_; }
 
     // Draws everything added since clear().
     void flush();

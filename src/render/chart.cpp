@@ -58,12 +58,13 @@ void checkData(const ChartSettings& settings, const std::vector<ChartSeries>& se
     }
 }
 
-// Heckbert's nice numbers: the smallest of 1, 2, 5 x 10^k that is at least `raw`.
+// Heckbert's nice numbers ("Nice numbers for graph labels", Graphics Gems, 1990): the one of
+// 1, 2, 5 x 10^k nearest to `raw`, rounding (not rounding up, which can leave a short axis with
+// a single tick).
 double niceStep(double raw) {
     const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * magnitude >= raw * (1 - 1e-12)) return m * magnitude;
-    return 10 * magnitude;
+    const double f = raw / magnitude;
+    return (f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0) * magnitude;
 }
 
 std::string linearLabel(double v, double step, double largest) {
@@ -161,7 +162,9 @@ Vec2 ChartLayout::toPixel(double xv, double yv) const {
 ChartLayout layoutChart(const ChartSettings& settings, const std::vector<ChartSeries>& series, const FontAtlas& font) {
     checkData(settings, series);
     ChartLayout L;
-    const double s = L.scale = std::max(0.5, std::min(settings.width / 1280.0, settings.height / 720.0));
+    const double s = L.scale = settings.textScale > 0
+                                   ? settings.textScale
+                                   : std::max(0.5, std::min(settings.width / 1280.0, settings.height / 720.0));
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
     for (const ChartSeries& ser : series)
         for (size_t i = 0; i < ser.x.size(); ++i) {
@@ -222,7 +225,7 @@ void drawChart(Canvas& c, const Vec2& origin, const ChartLayout& L, const ChartS
     for (double v : L.x.ticks) c.line(at(v, L.y.min), at(v, L.y.max), gridW, theme.grid);
     for (double v : L.y.ticks) c.line(at(L.x.min, v), at(L.x.max, v), gridW, theme.grid);
 
-    const auto colour = [&](size_t k) { return theme.bodies[k % theme.bodies.size()]; };
+    const auto colour = [&](size_t k) { return series[k].color.value_or(theme.bodies[k % theme.bodies.size()]); };
     for (size_t k = 0; k < series.size(); ++k) {
         const ChartSeries& ser = series[k];
         if (ser.lines)

@@ -3,6 +3,7 @@
 // with nice-number ticks (linear) or decade ticks (log10), axis labels, a title and a legend.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct ChartSeries {
     std::vector<double> x, y;         // same length
     bool lines = true;                // join the points in order
     bool points = true;               // mark each point
+    std::optional<Rgba> color = std::nullopt;  // default: the theme's k-th body colour for series k
 };
 
 struct ChartSettings {
@@ -24,6 +26,7 @@ struct ChartSettings {
     std::string title, xLabel, yLabel;
     bool logX = false, logY = false;  // log10 axes with decade ticks
     std::string theme = "light";      // the project's themes (assets/theme-*.toml)
+    double textScale = 0;             // sizes given at 720 lines times this; 0: from width and height
 };
 
 // One axis as drawn: the range shown, the ticks and their labels.
@@ -50,7 +53,9 @@ struct ChartLayout {
 ChartLayout layoutChart(const ChartSettings& settings, const std::vector<ChartSeries>& series, const FontAtlas& font);
 
 // Draws the chart into `canvas` with its top-left corner at `origin` (pixels), in the theme's
-// colours: series k takes the theme's k-th body colour. Does not flush the canvas.
+// colours: series k takes its own colour, or the theme's k-th body colour. Does not flush the
+// canvas. Draws the points of `series` (which may be cut short, as an animation's history is)
+// on the axes of `layout` (laid out from the whole series, so they stay put).
 void drawChart(Canvas& canvas, const Vec2& origin, const ChartLayout& layout, const ChartSettings& settings,
                const std::vector<ChartSeries>& series, const Theme& theme);
 

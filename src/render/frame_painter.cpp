@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "energy_chart.hpp"
 #include "physics/energy.hpp"
 
 namespace impulse {
@@ -57,6 +58,19 @@ FramePainter::FramePainter(const Lesson& lesson, const SimulationResult& result,
     momentumScale_ = pmax > 0 ? arrowLength / pmax : 0;
     impulseScale_ = jmax > 0 ? 0.16 * camera.height / jmax : 0;
     maxSpin_ = wmax > 0 ? wmax : 1;
+    if (settings.overlays.energyPlot) {
+        // Sampled once for the whole range, so the inset's axes stay put from frame to frame.
+        const double from = settings.from.value_or(0), to = std::max(settings.to.value_or(from), from + 1e-9);
+        const std::vector<double> times = energyHistoryTimes(result, from, to, 400);
+        std::vector<std::vector<Body>> states;
+        for (double t : times) states.push_back(stateAt(result, t));
+        energyHistory_ = energyMomentumSeries(times, states, result.models.rotation);
+        // Overlay colours, not body colours: the energy line must not look like a body's.
+        energyHistory_[0].color = theme.spin, energyHistory_[1].color = theme.velocity;
+        energyHistory_[2].color = theme.tangent;
+        energyHistory_[0].name = "KE (J)", energyHistory_[1].name = "px (kg m/s)", energyHistory_[2].name = "py (kg m/s)";
+        for (ChartSeries& s : energyHistory_) s.points = false;
+    }
 }
 
 Rgba FramePainter::bodyColor(int i) const {
@@ -74,6 +88,7 @@ void FramePainter::paint(Canvas& c, double t, bool slow) const {
     impactOverlays(c, t);
     labels(c, state);
     readouts(c, t, slow, state);
+    if (settings_.overlays.energyPlot) energyPlot(c, t);
     c.flush();
 }
 
@@ -302,6 +317,27 @@ void FramePainter::readouts(Canvas& c, double t, bool slow, const std::vector<Bo
         const std::string s = "KE = " + sig3(ke) + " J     p = (" + sig3(p.x()) + ", " + sig3(p.y()) + ") kg·m/s";
         c.text(Vec2(margin, camera_.height - margin - c.measure(s, size).y()), s, size, theme_.text);
     }
+}
+
+void FramePainter::energyPlot(Canvas& c, double t) const {
+    // Top right, under the title's line, on a plate of the background so bodies behind it do not
+    // confuse the curves.
+    ChartSettings cs;
+    cs.width = int(0.36 * camera_.width), cs.height = int(0.34 * camera_.height);
+    cs.title = "kinetic energy and momentum";
+    cs.xLabel = "t (s)";
+    cs.textScale = 0.8 * px(1);
+    const Vec2 origin(camera_.width - px(12) - cs.width, px(40));
+    Rgba plate = theme_.background;
+    plate.a = 0.88f;
+    c.box(origin + 0.5 * Vec2(cs.width, cs.height), 0.5 * Vec2(cs.width, cs.height), 0, plate);
+    const ChartLayout layout = layoutChart(cs, energyHistory_, c.font());
+    std::vector<ChartSeries> sofar = energyHistory_;
+    for (ChartSeries& s : sofar) {
+        const size_t n = size_t(std::upper_bound(s.x.begin(), s.x.end(), t) - s.x.begin());
+        s.x.resize(n), s.y.resize(n);
+    }
+    drawChart(c, origin, layout, cs, sofar, theme_);
 }
 
 }  // namespace impulse

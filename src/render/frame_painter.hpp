@@ -4,6 +4,7 @@
 
 #include "camera.hpp"
 #include "canvas.hpp"
+#include "chart.hpp"
 #include "lesson/lesson.hpp"
 #include "render_settings.hpp"
 #include "theme.hpp"
@@ -25,6 +26,7 @@ private:
     void motionOverlays(Canvas& c, const std::vector<Body>& state) const;
     void labels(Canvas& c, const std::vector<Body>& state) const;
     void readouts(Canvas& c, double t, bool slow, const std::vector<Body>& state) const;
+    void energyPlot(Canvas& c, double t) const;
     Rgba bodyColor(int i) const;
     double px(double sizeAt720) const { return sizeAt720 * camera_.height / 720.0; }
 
@@ -34,6 +36,7 @@ private:
     Camera camera_;
     RenderSettings settings_;
     double velocityScale_ = 1, momentumScale_ = 1, impulseScale_ = 1, maxSpin_ = 1;  // pixels per unit
+    std::vector<ChartSeries> energyHistory_;  // energy_plot: the whole range, drawn up to each frame's time
 };
 
 }  // namespace impulse

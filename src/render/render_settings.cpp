@@ -13,6 +13,7 @@ bool setOverlay(Overlays& o, const std::string& name, bool on) {
                   : name == "labels"         ? &o.labels
                   : name == "time"           ? &o.time
                   : name == "energy"         ? &o.energy
+                  : name == "energy_plot"    ? &o.energyPlot
                                              : nullptr;
     if (!field) return false;
     *field = on;

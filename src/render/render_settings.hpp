@@ -21,6 +21,7 @@ struct Overlays {
     bool labels = true;         // body names with mass and speed
     bool time = true;           // the time readout
     bool energy = true;         // kinetic energy and momentum readout
+    bool energyPlot = false;    // an inset chart of kinetic energy and momentum up to the frame's time
 };
 
 // Sets one overlay by name (the names of lessonOverlayNames()); false if the name is unknown.
