@@ -85,8 +85,8 @@ struct Image {
     std::vector<unsigned char> rgb;
     bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
     Rgb at(int x, int y) const {
-        REQUIRE_MESSAGE(inside(x, y), "pixel (" << x << ", " << y << ") is outside the " << width << "x" << height
-                                                << " frame");
+        REQUIRE_MESSAGE(inside(x, y),
+                        "pixel (" << x << ", " << y << ") is outside the " << width << "x" << height << " frame");
         const unsigned char* p = &rgb[(size_t(y) * width + x) * 3];
         return {p[0], p[1], p[2]};
     }

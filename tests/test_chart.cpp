@@ -155,13 +155,17 @@ TEST_CASE("chart: linear axes get nice ticks, and a series' markers and line lie
     REQUIRE(xt.size() == L.x.ticks.size());
     REQUIRE(yt.size() == L.y.ticks.size());
     std::reverse(yt.begin(), yt.end());  // found top down; values increase upwards
-    const auto px = [&](double v) { return between(v, L.x.ticks.front(), xt.front(), L.x.ticks.back(), xt.back(), false); };
-    const auto py = [&](double v) { return between(v, L.y.ticks.front(), yt.front(), L.y.ticks.back(), yt.back(), false); };
+    const auto px = [&](double v) {
+        return between(v, L.x.ticks.front(), xt.front(), L.x.ticks.back(), xt.back(), false);
+    };
+    const auto py = [&](double v) {
+        return between(v, L.y.ticks.front(), yt.front(), L.y.ticks.back(), yt.back(), false);
+    };
     // Evenly spaced in the image too.
     for (size_t i = 1; i + 1 < xt.size(); ++i) CHECK(xt[i] == doctest::Approx(px(L.x.ticks[i])).epsilon(0.002));
 
-    const std::vector<Vec2> m = markersOf(img, palette().bodies[0], int(L.plotLeft), int(L.plotTop),
-                                          int(L.plotRight), int(L.plotBottom));
+    const std::vector<Vec2> m =
+        markersOf(img, palette().bodies[0], int(L.plotLeft), int(L.plotTop), int(L.plotRight), int(L.plotBottom));
     REQUIRE(m.size() == 3);
     for (size_t i = 0; i < 3; ++i) {
         CAPTURE(i);
@@ -172,10 +176,10 @@ TEST_CASE("chart: linear axes get nice ticks, and a series' markers and line lie
     CHECK(impulse_tests::distance(img.at(Vec2(px(5), py(5))), palette().bodies[1]) <= 40);
     CHECK(impulse_tests::distance(img.at(Vec2(px(5), py(4))), palette()["background"]) <= 40);
     // The legend, right of the plot, shows both colours.
-    CHECK(markersOf(img, palette().bodies[0], int(L.plotRight) + 4, int(L.plotTop), img.width - 1,
-                    int(L.plotBottom)).size() == 1);
-    CHECK(markersOf(img, palette().bodies[1], int(L.plotRight) + 4, int(L.plotTop), img.width - 1,
-                    int(L.plotBottom)).size() == 1);
+    CHECK(markersOf(img, palette().bodies[0], int(L.plotRight) + 4, int(L.plotTop), img.width - 1, int(L.plotBottom))
+              .size() == 1);
+    CHECK(markersOf(img, palette().bodies[1], int(L.plotRight) + 4, int(L.plotTop), img.width - 1, int(L.plotBottom))
+              .size() == 1);
 }
 
 TEST_CASE("chart: on log axes a point at 10 lies halfway between the ticks at 1 and 100") {
@@ -205,8 +209,8 @@ TEST_CASE("chart: on log axes a point at 10 lies halfway between the ticks at 1 
     REQUIRE(all.size() == 3 + 2 * 8);
     // log10(2) = 0.30103 of the way through the first decade.
     CHECK(all[1] == doctest::Approx(decades[0] + std::log10(2.0) * (decades[1] - decades[0])).epsilon(0.002));
-    const std::vector<double> yDecades = inkRuns(img, false, pixelAt(L.plotLeft - 5.6), int(L.plotTop) - 3,
-                                                 int(L.plotBottom) + 3);
+    const std::vector<double> yDecades =
+        inkRuns(img, false, pixelAt(L.plotLeft - 5.6), int(L.plotTop) - 3, int(L.plotBottom) + 3);
     REQUIRE(yDecades.size() == 3);  // top down: 100, 10, 1
 
     const std::vector<Vec2> m = markersOf(img, palette().bodies[1], int(L.plotLeft) + 2, int(L.plotTop) + 2,

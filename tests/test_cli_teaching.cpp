@@ -133,8 +133,8 @@ TEST_CASE("run --csv: every body at every instant, the impact's exact time, cons
     std::vector<std::string> header;
     const std::vector<CsvRow> rows = parseCsv(r.out, header);
     CHECK(header == std::vector<std::string>{"t_s", "body", "x_m", "y_m", "angle_rad", "vx_m_per_s", "vy_m_per_s",
-                                             "spin_rad_per_s", "kinetic_energy_J", "px_kg_m_per_s",
-                                             "py_kg_m_per_s", "event"});
+                                             "spin_rad_per_s", "kinetic_energy_J", "px_kg_m_per_s", "py_kg_m_per_s",
+                                             "event"});
     // 11 samples (0, 0.1, ..., 1 s) and the impact before and after: 13 instants, 2 bodies each.
     REQUIRE(rows.size() == 26);
     std::map<std::string, double> ke, px;  // per instant and event
@@ -231,11 +231,11 @@ TEST_CASE("sheet 7.1 (Markdown): the seed's steps and numbers, GitHub math, and 
     CAPTURE(r.err);
     REQUIRE(r.code == 0);
     const std::string md = fileText(s / "7.1-oblique-balls.md");
-    checkHasAll(md, "7.1 sheet",
-                {"# Exercise 7.1", "In which direction and with what speed", "## Given", "$e = 0.5$",
-                 "### The line of action", "### Method 1: the local frame", "### Method 2: the impulse j",
-                 "### Velocities after the collision", "### Conservation check", "$$\n",
-                 "(7.1-oblique-balls-question.png)", "(7.1-oblique-balls-impact.png)"});
+    checkHasAll(
+        md, "7.1 sheet",
+        {"# Exercise 7.1", "In which direction and with what speed", "## Given", "$e = 0.5$", "### The line of action",
+         "### Method 1: the local frame", "### Method 2: the impulse j", "### Velocities after the collision",
+         "### Conservation check", "$$\n", "(7.1-oblique-balls-question.png)", "(7.1-oblique-balls-impact.png)"});
     // n = (cos 30, sin 30), p = (-sin 30, cos 30).
     CHECK(has(lineWith(md, "n = \\begin{pmatrix}"), "0.866 \\\\ 0.5"));
     CHECK(has(lineWith(md, "n = \\begin{pmatrix}"), "p = n_\\perp = \\begin{pmatrix} -0.5 \\\\ 0.866"));
@@ -261,8 +261,8 @@ TEST_CASE("sheet 7.1 (Markdown): the seed's steps and numbers, GitHub math, and 
 
 TEST_CASE("sheet 7.2 --format tex: the seed's numbers, and it compiles with pdflatex (when installed)") {
     Scratch s("sheet72");
-    const RunResult r = impulse(
-        {"sheet", std::string(IMPULSE_LESSONS_DIR) + "/7.2-spinning-boxes.toml", "--format", "tex", "--out", s.dir.string()});
+    const RunResult r = impulse({"sheet", std::string(IMPULSE_LESSONS_DIR) + "/7.2-spinning-boxes.toml", "--format",
+                                 "tex", "--out", s.dir.string()});
     CAPTURE(r.err);
     REQUIRE(r.code == 0);
     const std::string tex = fileText(s / "7.2-spinning-boxes.tex");
@@ -303,7 +303,8 @@ TEST_CASE("sheet --no-solution: a handout with the question, figure and data, an
     // The answers (v1+, v2+, their n components, j; for 7.2 also the numerator), but not given data:
     // 7.2's v2+ keeps its y component 7.071, which the data table gives.
     for (const auto& [lesson, file, format, answers] :
-         {std::tuple{"7.1", "7.1-oblique-balls", "md", std::vector<std::string>{"4.375", "3.248", "5.625", "6.495", "2.165"}},
+         {std::tuple{"7.1", "7.1-oblique-balls", "md",
+                     std::vector<std::string>{"4.375", "3.248", "5.625", "6.495", "2.165"}},
           std::tuple{"7.2", "7.2-spinning-boxes", "tex",
                      std::vector<std::string>{"10.78", "0.7817", "8.086", "3.711", "25.61"}}}) {
         CAPTURE(lesson);
@@ -398,9 +399,12 @@ TEST_CASE("step --quiz: unreadable answers are asked again; the end of input end
 
 TEST_CASE("run, sheet and step --quiz: --help explains them with examples") {
     for (const auto& [args, words] :
-         {std::pair{std::vector<std::string>{"run", "--help"}, std::vector<std::string>{"--csv", "--rate", "--plot", "Examples:\n  impulse run"}},
-          std::pair{std::vector<std::string>{"sheet", "--help"}, std::vector<std::string>{"--format", "--no-solution", "Examples:\n  impulse sheet"}},
-          std::pair{std::vector<std::string>{"step", "--help"}, std::vector<std::string>{"--quiz", "--tolerance", "impulse step 7.2 --quiz"}}}) {
+         {std::pair{std::vector<std::string>{"run", "--help"},
+                    std::vector<std::string>{"--csv", "--rate", "--plot", "Examples:\n  impulse run"}},
+          std::pair{std::vector<std::string>{"sheet", "--help"},
+                    std::vector<std::string>{"--format", "--no-solution", "Examples:\n  impulse sheet"}},
+          std::pair{std::vector<std::string>{"step", "--help"},
+                    std::vector<std::string>{"--quiz", "--tolerance", "impulse step 7.2 --quiz"}}}) {
         const RunResult r = impulse(args);
         CHECK(r.code == 0);
         for (const auto& w : words) CHECK_MESSAGE(has(r.out, w), args[0] << " --help lacks '" << w << "'");

@@ -15,7 +15,8 @@
 namespace impulse {
 
 CLI::App* addRunCommand(CLI::App& app, RunCommandOptions& o) {
-    CLI::App* cmd = app.add_subcommand("run", "Write the motion as a CSV time series, and energy and momentum as a chart");
+    CLI::App* cmd =
+        app.add_subcommand("run", "Write the motion as a CSV time series, and energy and momentum as a chart");
     cmd->add_option("LESSON", o.lesson, "Lesson file (.toml) or bundled lesson name")->required();
     cmd->add_option("--csv", o.csv,
                     "CSV file ('-' for standard output): one row per body per instant, with t_s, body, x_m, y_m, "
@@ -24,7 +25,8 @@ CLI::App* addRunCommand(CLI::App& app, RunCommandOptions& o) {
     cmd->add_option("--plot", o.plot, "PNG file: total kinetic energy and the momentum components against time");
     cmd->add_option("--rate", o.rate, "Samples per second of lesson time (default 60)")->check(CLI::Range(1e-6, 1e6));
     cmd->add_option("--from", o.from, "Start time in s (default 0)");
-    cmd->add_option("--to", o.to, "End time in s (default: the lesson's duration, or a while after the last collision)");
+    cmd->add_option("--to", o.to,
+                    "End time in s (default: the lesson's duration, or a while after the last collision)");
     cmd->footer(
         "Rows at t = from + k/rate, and at each collision two more rows at its exact time: event = before_impact\n"
         "(the velocities the collision took in) and after_impact. Sampled rows say event = sample. Kinetic\n"

@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 CLI::App* addSheetCommand(CLI::App& app, SheetOptions& o) {
     CLI::App* cmd = app.add_subcommand("sheet", "Write an exercise sheet (Markdown or LaTeX) with its figures");
     cmd->add_option("LESSON", o.lesson, "Lesson file (.toml) or bundled lesson name")->required();
-    cmd->add_option("--format", o.format, "md (Markdown with $...$ math, as GitHub shows it; default) or tex (pdflatex)")
+    cmd->add_option("--format", o.format,
+                    "md (Markdown with $...$ math, as GitHub shows it; default) or tex (pdflatex)")
         ->check(CLI::IsMember({"md", "tex"}));
     cmd->add_option("--out", o.out, "Folder for the sheet and its figures (created if missing)")->required();
     cmd->add_flag("--no-solution", o.noSolution, "A handout: the question, the figure and the given data, no solution");
@@ -29,7 +30,8 @@ CLI::App* addSheetCommand(CLI::App& app, SheetOptions& o) {
         "The solution has the steps of 'impulse solve' with the equations in LaTeX and the numbers substituted.\n"
         "Examples:\n"
         "  impulse sheet 7.1 --out sheets\n"
-        "  impulse sheet lessons/7.2-spinning-boxes.toml --format tex --out sheets && pdflatex -output-directory sheets "
+        "  impulse sheet lessons/7.2-spinning-boxes.toml --format tex --out sheets && pdflatex -output-directory "
+        "sheets "
         "sheets/7.2-spinning-boxes.tex\n"
         "  impulse sheet 7.2 --out handouts --no-solution");
     return cmd;

@@ -62,9 +62,10 @@ private:
         doc_.paragraph(line().t(lesson_.question.empty() ? "At what velocities do the bodies move after the collision?"
                                                          : lesson_.question));
         if (!settings_.questionFigure.empty())
-            doc_.figure(settings_.questionFigure,
-                        line().t("The bodies as they meet, with their velocities") .t(result_.models.rotation ? " and spins" : "")
-                            .t(" just before the impact."));
+            doc_.figure(settings_.questionFigure, line()
+                                                      .t("The bodies as they meet, with their velocities")
+                                                      .t(result_.models.rotation ? " and spins" : "")
+                                                      .t(" just before the impact."));
     }
 
     void given() {
@@ -81,7 +82,8 @@ private:
         for (size_t i = 0; i < lesson_.bodies.size(); ++i) {
             const Body& b = lesson_.bodies[i];
             std::vector<SheetLine> r = {line().t(lesson_.names[i])};
-            if (const auto* c = std::get_if<Circle>(&b.shape)) r.push_back(line().t("circle, ").m("r = " + tn(c->radius) + unit("m")));
+            if (const auto* c = std::get_if<Circle>(&b.shape))
+                r.push_back(line().t("circle, ").m("r = " + tn(c->radius) + unit("m")));
             else {
                 const auto& x = std::get<Box>(b.shape);
                 r.push_back(line().t("box ").m(tn(x.width) + " \\times " + tn(x.height) + unit("m")));
@@ -103,8 +105,12 @@ private:
         if (result_.models.gravity)
             doc_.paragraph(line().t("Gravity ").m("g = " + row(lesson_.settings.gravity) + unit("m/s^2")).t("."));
         if (result_.models.rotation)
-            doc_.paragraph(line().t("Moments of inertia about the centre of mass: box ").m("I = m (w^2 + h^2)/12")
-                               .t(", disc ").m("I = m r^2/2").t("."));
+            doc_.paragraph(line()
+                               .t("Moments of inertia about the centre of mass: box ")
+                               .m("I = m (w^2 + h^2)/12")
+                               .t(", disc ")
+                               .m("I = m r^2/2")
+                               .t("."));
     }
 
     // ----------------------------------------------------------------- one collision
@@ -138,54 +144,84 @@ private:
         doc_.heading(tag + "The instant of impact", 3);
         const std::string n1 = name(c.body1), n2 = name(c.body2);
         const bool rot = c.models.rotation;
-        if (c.time == 0) doc_.paragraph(line().t(n1 + " and " + n2 + " touch at the start (").m("t = 0").t(")."));
-        else if (k > 0) doc_.paragraph(line().t(n1 + " and " + n2 + " collide at ").m("t = " + tn(c.time) + unit("s")).t("."));
+        if (c.time == 0)
+            doc_.paragraph(line().t(n1 + " and " + n2 + " touch at the start (").m("t = 0").t(")."));
+        else if (k > 0)
+            doc_.paragraph(line().t(n1 + " and " + n2 + " collide at ").m("t = " + tn(c.time) + unit("s")).t("."));
         else {
-            doc_.paragraph(line().t(n1 + " and " + n2 + " first touch at ").m("t = " + tn(c.time) + unit("s"))
+            doc_.paragraph(line()
+                               .t(n1 + " and " + n2 + " first touch at ")
+                               .m("t = " + tn(c.time) + unit("s"))
                                .t(c.models.gravity ? ", found exactly along their parabolas under gravity."
                                                    : ", found exactly along their straight paths."));
             const std::vector<Body> at = stateAt(result_, c.time);
             std::vector<std::string> rows;
             for (int i : {c.body1, c.body2})
                 if (!lesson_.bodies[size_t(i)].isStatic)
-                    rows.push_back("x_{" + std::to_string(i == c.body1 ? 1 : 2) + "} &= " + row(at[size_t(i)].position) +
-                                   unit("m") +
-                                   (rot ? ",\\quad \\theta = " + tn(degreesInRange(at[size_t(i)].angle)) + "^\\circ" : ""));
+                    rows.push_back(
+                        "x_{" + std::to_string(i == c.body1 ? 1 : 2) + "} &= " + row(at[size_t(i)].position) +
+                        unit("m") +
+                        (rot ? ",\\quad \\theta = " + tn(degreesInRange(at[size_t(i)].angle)) + "^\\circ" : ""));
             doc_.paragraph(line().t("The centres are then at"));
             doc_.equation(aligned(rows));
         }
-        doc_.paragraph(line().t("Body 1 is " + n1 + ", body 2 is " + n2 + "; the normal ").m("n")
+        doc_.paragraph(line()
+                           .t("Body 1 is " + n1 + ", body 2 is " + n2 + "; the normal ")
+                           .m("n")
                            .t(" points from body 1 to body 2. The velocities before the collision:"));
-        std::string v = "v_{1-} = " + col(c.before[0].velocity) + kMs + ",\\qquad v_{2-} = " + col(c.before[1].velocity) + kMs;
+        std::string v =
+            "v_{1-} = " + col(c.before[0].velocity) + kMs + ",\\qquad v_{2-} = " + col(c.before[1].velocity) + kMs;
         if (rot)
-            v += ",\\qquad \\omega_{1-} = " + tn(c.before[0].angularVelocity) + kRad + ",\\quad \\omega_{2-} = " +
-                 tn(c.before[1].angularVelocity) + kRad;
+            v += ",\\qquad \\omega_{1-} = " + tn(c.before[0].angularVelocity) + kRad +
+                 ",\\quad \\omega_{2-} = " + tn(c.before[1].angularVelocity) + kRad;
         doc_.equation(v);
         if (c.orderDependent)
-            doc_.paragraph(line().t("Note: another contact with one of these bodies approaches exactly as fast at this "
-                                    "instant; the contacts are resolved one pair at a time in the lesson's order, so "
-                                    "listing the bodies in another order can change this result."));
+            doc_.paragraph(
+                line().t("Note: another contact with one of these bodies approaches exactly as fast at this "
+                         "instant; the contacts are resolved one pair at a time in the lesson's order, so "
+                         "listing the bodies in another order can change this result."));
     }
 
     void lineOfAction(const CollisionRecord& c, size_t k, const std::string& tag) {
         doc_.heading(tag + "The line of action", 3);
         if (c.pointCount == 2)
-            doc_.paragraph(line().t("Face on face: two contact points, ").m(row(c.points[0].point)).t(" and ")
-                               .m(row(c.points[1].point)).t(" m, solved together."));
+            doc_.paragraph(line()
+                               .t("Face on face: two contact points, ")
+                               .m(row(c.points[0].point))
+                               .t(" and ")
+                               .m(row(c.points[1].point))
+                               .t(" m, solved together."));
         else
-            doc_.paragraph(line().t("Contact: " + contactDescription(c.points[0].feature, name(c.body1), name(c.body2)) +
-                                    ", at ").m(row(c.points[0].point) + unit("m")).t(". The line of action is the normal there:"));
+            doc_.paragraph(
+                line()
+                    .t("Contact: " + contactDescription(c.points[0].feature, name(c.body1), name(c.body2)) + ", at ")
+                    .m(row(c.points[0].point) + unit("m"))
+                    .t(". The line of action is the normal there:"));
         doc_.equation("n = " + col(c.normal) + ",\\qquad p = n_\\perp = " + col(c.tangent));
         if (k == 0 && !settings_.impactFigure.empty())
-            doc_.figure(settings_.impactFigure,
-                        line().t("At the impact: the contact point, ").m("n").t(" (red), ").m("p").t(" (green) and the impulses ")
-                            .m("j\\,n").t(" on body 1 and ").m("-j\\,n").t(" on body 2; the velocity arrows show the velocities after."));
+            doc_.figure(settings_.impactFigure, line()
+                                                    .t("At the impact: the contact point, ")
+                                                    .m("n")
+                                                    .t(" (red), ")
+                                                    .m("p")
+                                                    .t(" (green) and the impulses ")
+                                                    .m("j\\,n")
+                                                    .t(" on body 1 and ")
+                                                    .m("-j\\,n")
+                                                    .t(" on body 2; the velocity arrows show the velocities after."));
     }
 
     void arms(const CollisionRecord& c, const std::string& tag) {
         doc_.heading(tag + "Arms and contact-point velocities", 3);
-        doc_.paragraph(line().t("The arms ").m("r_1").t(", ").m("r_2").t(" go from each centre of mass to the contact; the "
-                                "material points there move at ").m("v_p = v + \\omega \\times r").t(":"));
+        doc_.paragraph(line()
+                           .t("The arms ")
+                           .m("r_1")
+                           .t(", ")
+                           .m("r_2")
+                           .t(" go from each centre of mass to the contact; the "
+                              "material points there move at ")
+                           .m("v_p = v + \\omega \\times r")
+                           .t(":"));
         for (int k = 0; k < c.pointCount; ++k) {
             const PointTrace& pt = c.points[size_t(k)];
             if (c.pointCount == 2) doc_.paragraph(line().t("Point " + std::to_string(k + 1) + ":"));
@@ -212,9 +248,13 @@ private:
                 "(" + v1 + " - " + v2 + ") \\cdot n &= " + tn(pt.vn) + kMs,
                 "(" + v1 + " - " + v2 + ") \\cdot p &= " + tn(pt.vt) + kMs,
             }));
-            doc_.paragraph(line().t(pt.vn > 0 ? "The bodies approach along " : "This point does not approach along ").m("n")
+            doc_.paragraph(line()
+                               .t(pt.vn > 0 ? "The bodies approach along " : "This point does not approach along ")
+                               .m("n")
                                .t(c.models.friction ? "; the sliding speed across the contact is the component along "
-                                                    : "; no force acts along ").m("p").t("."));
+                                                    : "; no force acts along ")
+                               .m("p")
+                               .t("."));
         }
     }
 
@@ -228,8 +268,16 @@ private:
             "v^n_{1-} &= v_{1-} \\cdot n = " + tn(f.v1n) + kMs + ", & v^p_{1-} &= v_{1-} \\cdot p = " + tn(f.v1p) + kMs,
             "v^n_{2-} &= v_{2-} \\cdot n = " + tn(f.v2n) + kMs + ", & v^p_{2-} &= v_{2-} \\cdot p = " + tn(f.v2p) + kMs,
         }));
-        doc_.paragraph(line().t("No force acts along ").m("p").t(", so the ").m("p").t(" components do not change: ")
-                           .m("v^p_{1+} = v^p_{1-}").t(", ").m("v^p_{2+} = v^p_{2-}").t("."));
+        doc_.paragraph(line()
+                           .t("No force acts along ")
+                           .m("p")
+                           .t(", so the ")
+                           .m("p")
+                           .t(" components do not change: ")
+                           .m("v^p_{1+} = v^p_{1-}")
+                           .t(", ")
+                           .m("v^p_{2+} = v^p_{2-}")
+                           .t("."));
         const std::string e = tn(lesson_.settings.restitution);
         if (b1.isStatic || b2.isStatic) {
             doc_.paragraph(line().t("A static body keeps its velocity; along ").m("n").t(" restitution gives"));
@@ -242,7 +290,8 @@ private:
                                    "v^n_{1+} - v^n_{2+} &= -e\\,(v^n_{1-} - v^n_{2-})"}));
             doc_.paragraph(line().t("Solving for ").m("v^n_{1+}").t(" and substituting the numbers:"));
             doc_.equation(aligned({
-                "v^n_{1+} &= \\frac{m_1 v^n_{1-} + m_2 v^n_{2-} - e\\, m_2 (v^n_{1-} - v^n_{2-})}{m_1 + m_2} = \\frac{" +
+                "v^n_{1+} &= \\frac{m_1 v^n_{1-} + m_2 v^n_{2-} - e\\, m_2 (v^n_{1-} - v^n_{2-})}{m_1 + m_2} = "
+                "\\frac{" +
                     m1 + " \\cdot " + tp(f.v1n) + " + " + m2 + " \\cdot " + tp(f.v2n) + " - " + e + " \\cdot " + m2 +
                     " \\cdot (" + tn(f.v1n) + " - " + tp(f.v2n) + ")}{" + m1 + " + " + m2 + "}",
                 "v^n_{2+} &= v^n_{1+} + e\\,(v^n_{1-} - v^n_{2-}) = " + tn(f.v1nAfter) + " + " + e + " \\cdot (" +
@@ -265,10 +314,13 @@ private:
         const std::string title = c.localFrame ? "method 2: the impulse j" : "the impulse j";
         doc_.heading(tag + capitalised(title), 3);
         if (c.restingContact)
-            doc_.paragraph(line().t("The rebound would rise less than the touching tolerance: this is resting contact, ")
-                               .m("e = 0").t("."));
+            doc_.paragraph(line()
+                               .t("The rebound would rise less than the touching tolerance: this is resting contact, ")
+                               .m("e = 0")
+                               .t("."));
         const std::string v = rot ? "(v_{p_1-} - v_{p_2-})" : "(v_{1-} - v_{2-})";
-        const std::string angular = "[(I_1^{-1}(r_1 \\times n)) \\times r_1 + (I_2^{-1}(r_2 \\times n)) \\times r_2] \\cdot n";
+        const std::string angular =
+            "[(I_1^{-1}(r_1 \\times n)) \\times r_1 + (I_2^{-1}(r_2 \\times n)) \\times r_2] \\cdot n";
         doc_.equation("j = \\frac{-(1 + e)\\, " + v + " \\cdot n}{\\frac{1}{m_1} + \\frac{1}{m_2}" +
                       (rot ? " + " + angular : std::string()) + "}");
         if (c.pointCount != 1 || c.friction) {
@@ -282,15 +334,17 @@ private:
         doc_.paragraph(line().t("The numerator:"));
         doc_.equation("-(1 + e)\\, " + v + " \\cdot n = -(1 + " + tn(c.restitution) + ") \\times " + tp(pt.vn) + " = " +
                       tn(pt.numerator) + kMs);
-        doc_.paragraph(line().t("The denominator, term by term (a static body's terms are 0: infinite mass and inertia):"));
+        doc_.paragraph(
+            line().t("The denominator, term by term (a static body's terms are 0: infinite mass and inertia):"));
         std::vector<std::string> rows = {"\\frac{1}{m_1} &= " + tn(pt.invMass1) + unit("kg^{-1}") +
                                          ",\\qquad \\frac{1}{m_2} = " + tn(pt.invMass2) + unit("kg^{-1}")};
         if (rot) {
             const auto term = [&](int k, const Body& b, double value) {
                 const std::string i = std::to_string(k);
                 return "[(I_" + i + "^{-1}(r_" + i + " \\times n)) \\times r_" + i + "] \\cdot n &= \\frac{(r_" + i +
-                       " \\times n)^2}{I_" + i + "}" + (b.isStatic ? "" : " = \\frac{(r_" + i + " \\times n)^2}{" + tn(b.inertia) + "}") +
-                       " = " + tn(value);
+                       " \\times n)^2}{I_" + i + "}" +
+                       (b.isStatic ? "" : " = \\frac{(r_" + i + " \\times n)^2}{" + tn(b.inertia) + "}") + " = " +
+                       tn(value);
             };
             rows.push_back(term(1, b1, pt.angular1));
             rows.push_back(term(2, b2, pt.angular2));
@@ -301,7 +355,12 @@ private:
         doc_.equation(aligned(rows));
         doc_.paragraph(line().t("So"));
         doc_.equation("j = \\frac{" + tn(pt.numerator) + "}{" + tn(pt.denominator) + "} = " + tn(pt.j) + kNs);
-        doc_.paragraph(line().m("j < 0").t(": body 1 receives ").m("j\\,n").t(", body 2 receives ").m("-j\\,n")
+        doc_.paragraph(line()
+                           .m("j < 0")
+                           .t(": body 1 receives ")
+                           .m("j\\,n")
+                           .t(", body 2 receives ")
+                           .m("-j\\,n")
                            .t(" (equal and opposite)."));
     }
 
@@ -317,29 +376,34 @@ private:
         const PointTrace& pt = c.points[0];
         std::vector<std::string> rows;
         rows.push_back(b1.isStatic ? "v_{1+} &= v_{1-} = 0 \\quad\\text{(static)}"
-                                   : "v_{1+} &= v_{1-} + \\frac{j}{m_1}\\, n = " + col(c.before[0].velocity) + " + \\frac{" +
-                                         tn(c.impulse) + "}{" + tn(b1.mass) + "}" + col(c.normal) + " = " +
-                                         col(c.after[0].velocity) + kMs);
+                                   : "v_{1+} &= v_{1-} + \\frac{j}{m_1}\\, n = " + col(c.before[0].velocity) +
+                                         " + \\frac{" + tn(c.impulse) + "}{" + tn(b1.mass) + "}" + col(c.normal) +
+                                         " = " + col(c.after[0].velocity) + kMs);
         rows.push_back(b2.isStatic ? "v_{2+} &= v_{2-} = 0 \\quad\\text{(static)}"
-                                   : "v_{2+} &= v_{2-} - \\frac{j}{m_2}\\, n = " + col(c.before[1].velocity) + " - \\frac{" +
-                                         tn(c.impulse) + "}{" + tn(b2.mass) + "}" + col(c.normal) + " = " +
-                                         col(c.after[1].velocity) + kMs);
+                                   : "v_{2+} &= v_{2-} - \\frac{j}{m_2}\\, n = " + col(c.before[1].velocity) +
+                                         " - \\frac{" + tn(c.impulse) + "}{" + tn(b2.mass) + "}" + col(c.normal) +
+                                         " = " + col(c.after[1].velocity) + kMs);
         if (c.models.rotation) {
             if (!b1.isStatic)
                 rows.push_back("\\omega_{1+} &= \\omega_{1-} + I_1^{-1}\\,(r_1 \\times j\\,n) = " +
-                               tn(c.before[0].angularVelocity) + " + \\frac{1}{" + tn(b1.inertia) + "}\\, " + col(pt.r1) +
-                               " \\times " + tp(c.impulse) + col(c.normal) + " = " + tn(c.after[0].angularVelocity) + kRad);
+                               tn(c.before[0].angularVelocity) + " + \\frac{1}{" + tn(b1.inertia) + "}\\, " +
+                               col(pt.r1) + " \\times " + tp(c.impulse) + col(c.normal) + " = " +
+                               tn(c.after[0].angularVelocity) + kRad);
             if (!b2.isStatic)
                 rows.push_back("\\omega_{2+} &= \\omega_{2-} - I_2^{-1}\\,(r_2 \\times j\\,n) = " +
-                               tn(c.before[1].angularVelocity) + " - \\frac{1}{" + tn(b2.inertia) + "}\\, " + col(pt.r2) +
-                               " \\times " + tp(c.impulse) + col(c.normal) + " = " + tn(c.after[1].angularVelocity) + kRad);
+                               tn(c.before[1].angularVelocity) + " - \\frac{1}{" + tn(b2.inertia) + "}\\, " +
+                               col(pt.r2) + " \\times " + tp(c.impulse) + col(c.normal) + " = " +
+                               tn(c.after[1].angularVelocity) + kRad);
         }
         doc_.equation(aligned(rows));
         for (int k = 0; k < 2; ++k) {
             const Vec2& v = c.after[size_t(k)].velocity;
             if ((k == 0 ? b1 : b2).isStatic || v.norm() < 1e-12) continue;
-            doc_.paragraph(line().t(name(k == 0 ? c.body1 : c.body2) + " moves at ").m(tn(v.norm()) + kMs)
-                               .t(" towards ").m(tn(degreesInRange(std::atan2(v.y(), v.x()))) + "^\\circ")
+            doc_.paragraph(line()
+                               .t(name(k == 0 ? c.body1 : c.body2) + " moves at ")
+                               .m(tn(v.norm()) + kMs)
+                               .t(" towards ")
+                               .m(tn(degreesInRange(std::atan2(v.y(), v.x()))) + "^\\circ")
                                .t(" (counter-clockwise from +x)."));
         }
     }
@@ -347,12 +411,17 @@ private:
     void agree(const CollisionRecord& c, const std::string& tag) {
         doc_.heading(tag + "Both methods agree", 3);
         doc_.equation(aligned({
-            "\\text{local frame:}&\\quad v_{1+} = " + col(c.localFrame->v1After) + ",\\quad v_{2+} = " + col(c.localFrame->v2After),
-            "\\text{impulse:}&\\quad v_{1+} = " + col(c.after[0].velocity) + ",\\quad v_{2+} = " + col(c.after[1].velocity),
+            "\\text{local frame:}&\\quad v_{1+} = " + col(c.localFrame->v1After) +
+                ",\\quad v_{2+} = " + col(c.localFrame->v2After),
+            "\\text{impulse:}&\\quad v_{1+} = " + col(c.after[0].velocity) +
+                ",\\quad v_{2+} = " + col(c.after[1].velocity),
         }));
         const double scale = std::max(c.before[0].velocity.norm(), c.before[1].velocity.norm());
-        doc_.paragraph(line().t("Largest difference: ").m(tn(c.localFrame->maxDifference) + kMs)
-                           .t(c.localFrame->maxDifference <= 1e-9 * scale ? " (round-off)." : " (the methods disagree!)"));
+        doc_.paragraph(
+            line()
+                .t("Largest difference: ")
+                .m(tn(c.localFrame->maxDifference) + kMs)
+                .t(c.localFrame->maxDifference <= 1e-9 * scale ? " (round-off)." : " (the methods disagree!)"));
     }
 
     void audit(const CollisionRecord& c, const std::string& tag) {
@@ -370,12 +439,15 @@ private:
         doc_.paragraph(lost.t("."));
         for (int k = 0; k < c.pointCount; ++k) {
             const PointTrace& pt = c.points[size_t(k)];
-            doc_.paragraph(line().t("Measured restitution at the contact" +
-                                    (c.pointCount == 2 ? " point " + std::to_string(k + 1) : std::string()) + ": ")
-                               .m("-\\frac{" + tn(pt.vnAfter) + "}{" + tn(pt.vn) + "} = " + tn(pt.measuredRestitution)).t("."));
+            doc_.paragraph(line()
+                               .t("Measured restitution at the contact" +
+                                  (c.pointCount == 2 ? " point " + std::to_string(k + 1) : std::string()) + ": ")
+                               .m("-\\frac{" + tn(pt.vnAfter) + "}{" + tn(pt.vn) + "} = " + tn(pt.measuredRestitution))
+                               .t("."));
         }
-        doc_.paragraph(line().t(a.conserved ? "All balances hold to round-off."
-                                            : "WARNING: a balance fails beyond round-off (please report this lesson)."));
+        doc_.paragraph(line().t(a.conserved
+                                    ? "All balances hold to round-off."
+                                    : "WARNING: a balance fails beyond round-off (please report this lesson)."));
     }
 
     void summary() {

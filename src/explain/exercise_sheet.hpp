@@ -12,9 +12,9 @@
 namespace impulse {
 
 struct SheetSettings {
-    bool solution = true;          // false: a handout (question, figure and data only)
-    std::string questionFigure;    // image of the bodies as they meet (relative to the sheet), or empty
-    std::string impactFigure;      // image at the impact with n, p and the impulses (solution only), or empty
+    bool solution = true;        // false: a handout (question, figure and data only)
+    std::string questionFigure;  // image of the bodies as they meet (relative to the sheet), or empty
+    std::string impactFigure;    // image at the impact with n, p and the impulses (solution only), or empty
 };
 
 SheetDocument exerciseSheet(const Lesson& lesson, const SimulationResult& result, const SheetSettings& settings);

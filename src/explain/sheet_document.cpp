@@ -74,11 +74,14 @@ std::string markdownLine(const SheetLine& spans) {
 std::string plain(const SheetLine& spans) {
     std::string out;
     for (const SheetSpan& s : spans) {
-        if (!s.math) out += s.text;
+        if (!s.math)
+            out += s.text;
         else
             for (size_t i = 0; i < s.text.size(); ++i) {
-                if (s.text[i] == '\\' && i + 1 < s.text.size() && s.text[i + 1] == ',') out += ' ', ++i;
-                else if (s.text[i] != '\\' && s.text[i] != '{' && s.text[i] != '}') out += s.text[i];
+                if (s.text[i] == '\\' && i + 1 < s.text.size() && s.text[i + 1] == ',')
+                    out += ' ', ++i;
+                else if (s.text[i] != '\\' && s.text[i] != '{' && s.text[i] != '}')
+                    out += s.text[i];
             }
     }
     return out;
@@ -100,21 +103,46 @@ char32_t nextCodePoint(const std::string& s, size_t& i) {
 // Plain text for pdflatex: its special characters escaped, the symbols a physics lesson uses
 // spelled as LaTeX commands (pdflatex reads Latin-1 letters through inputenc, not Greek).
 std::string latexText(const std::string& s) {
-    static const std::map<char32_t, std::string> symbols = {
-        {U'\\', "\\textbackslash{}"}, {U'{', "\\{"}, {U'}', "\\}"}, {U'$', "\\$"}, {U'&', "\\&"},
-        {U'%', "\\%"}, {U'#', "\\#"}, {U'_', "\\_"}, {U'~', "\\textasciitilde{}"}, {U'^', "\\textasciicircum{}"},
-        {U'<', "\\textless{}"}, {U'>', "\\textgreater{}"}, {U'°', "\\textdegree{}"}, {U'×', "\\texttimes{}"},
-        {U'±', "\\textpm{}"}, {U'·', "\\textperiodcentered{}"}, {U'²', "\\textsuperscript{2}"},
-        {U'³', "\\textsuperscript{3}"}, {U'½', "\\textonehalf{}"}, {U'−', "-"}, {U'→', "$\\rightarrow$"},
-        {U'μ', "$\\mu$"}, {U'ω', "$\\omega$"}, {U'θ', "$\\theta$"}, {U'π', "$\\pi$"}, {U'Δ', "$\\Delta$"},
-        {U'α', "$\\alpha$"}, {U'β', "$\\beta$"}, {U'λ', "$\\lambda$"}, {U'φ', "$\\varphi$"}};
+    static const std::map<char32_t, std::string> symbols = {{U'\\', "\\textbackslash{}"},
+                                                            {U'{', "\\{"},
+                                                            {U'}', "\\}"},
+                                                            {U'$', "\\$"},
+                                                            {U'&', "\\&"},
+                                                            {U'%', "\\%"},
+                                                            {U'#', "\\#"},
+                                                            {U'_', "\\_"},
+                                                            {U'~', "\\textasciitilde{}"},
+                                                            {U'^', "\\textasciicircum{}"},
+                                                            {U'<', "\\textless{}"},
+                                                            {U'>', "\\textgreater{}"},
+                                                            {U'°', "\\textdegree{}"},
+                                                            {U'×', "\\texttimes{}"},
+                                                            {U'±', "\\textpm{}"},
+                                                            {U'·', "\\textperiodcentered{}"},
+                                                            {U'²', "\\textsuperscript{2}"},
+                                                            {U'³', "\\textsuperscript{3}"},
+                                                            {U'½', "\\textonehalf{}"},
+                                                            {U'−', "-"},
+                                                            {U'→', "$\\rightarrow$"},
+                                                            {U'μ', "$\\mu$"},
+                                                            {U'ω', "$\\omega$"},
+                                                            {U'θ', "$\\theta$"},
+                                                            {U'π', "$\\pi$"},
+                                                            {U'Δ', "$\\Delta$"},
+                                                            {U'α', "$\\alpha$"},
+                                                            {U'β', "$\\beta$"},
+                                                            {U'λ', "$\\lambda$"},
+                                                            {U'φ', "$\\varphi$"}};
     std::string out;
     for (size_t i = 0; i < s.size();) {
         const size_t start = i;
         const char32_t cp = nextCodePoint(s, i);
-        if (auto it = symbols.find(cp); it != symbols.end()) out += it->second;
-        else if (cp < 0x80 || (cp >= 0xC0 && cp <= 0xFF)) out += s.substr(start, i - start);  // inputenc knows these
-        else out += "?";
+        if (auto it = symbols.find(cp); it != symbols.end())
+            out += it->second;
+        else if (cp < 0x80 || (cp >= 0xC0 && cp <= 0xFF))
+            out += s.substr(start, i - start);  // inputenc knows these
+        else
+            out += "?";
     }
     return out;
 }
@@ -148,9 +176,15 @@ std::string markdownSheet(const SheetDocument& doc) {
     for (const SheetBlock& b : doc.blocks) {
         out += "\n";
         switch (b.kind) {
-            case SheetBlock::Kind::Heading: out += std::string(size_t(b.level), '#') + " " + markdownLine(b.text) + "\n"; break;
-            case SheetBlock::Kind::Paragraph: out += markdownLine(b.text) + "\n"; break;
-            case SheetBlock::Kind::Equation: out += "$$\n" + b.latex + "\n$$\n"; break;
+            case SheetBlock::Kind::Heading:
+                out += std::string(size_t(b.level), '#') + " " + markdownLine(b.text) + "\n";
+                break;
+            case SheetBlock::Kind::Paragraph:
+                out += markdownLine(b.text) + "\n";
+                break;
+            case SheetBlock::Kind::Equation:
+                out += "$$\n" + b.latex + "\n$$\n";
+                break;
             case SheetBlock::Kind::Table: {
                 const auto row = [](const std::vector<SheetLine>& cells) {
                     std::string r = "|";
@@ -188,15 +222,20 @@ std::string latexSheet(const SheetDocument& doc) {
         "\\setlength{\\parindent}{0pt}\n"
         "\\setlength{\\parskip}{0.6em}\n"
         "\\begin{document}\n"
-        "\\section*{" + latexText(doc.title) + "}\n";
+        "\\section*{" +
+        latexText(doc.title) + "}\n";
     for (const SheetBlock& b : doc.blocks) {
         out += "\n";
         switch (b.kind) {
             case SheetBlock::Kind::Heading:
                 out += std::string(b.level <= 2 ? "\\subsection*{" : "\\subsubsection*{") + latexLine(b.text) + "}\n";
                 break;
-            case SheetBlock::Kind::Paragraph: out += latexLine(b.text) + "\n"; break;
-            case SheetBlock::Kind::Equation: out += "\\[\n" + b.latex + "\n\\]\n"; break;
+            case SheetBlock::Kind::Paragraph:
+                out += latexLine(b.text) + "\n";
+                break;
+            case SheetBlock::Kind::Equation:
+                out += "\\[\n" + b.latex + "\n\\]\n";
+                break;
             case SheetBlock::Kind::Table: {
                 const auto row = [](const std::vector<SheetLine>& cells) {
                     std::string r;

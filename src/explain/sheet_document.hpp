@@ -28,13 +28,13 @@ inline LineBuilder line() { return {}; }
 struct SheetBlock {
     enum class Kind { Heading, Paragraph, Equation, Table, Figure, Preformatted };
     Kind kind = Kind::Paragraph;
-    int level = 2;                            // Heading: 2 = section, 3 = subsection
-    SheetLine text;                           // Heading, Paragraph, Figure (its caption)
-    std::string latex;                        // Equation: display math (may hold aligned)
-    std::vector<SheetLine> header;            // Table
-    std::vector<std::vector<SheetLine>> rows; // Table
-    std::string file;                         // Figure: the image, relative to the sheet
-    std::vector<std::string> lines;           // Preformatted: shown as they are
+    int level = 2;                             // Heading: 2 = section, 3 = subsection
+    SheetLine text;                            // Heading, Paragraph, Figure (its caption)
+    std::string latex;                         // Equation: display math (may hold aligned)
+    std::vector<SheetLine> header;             // Table
+    std::vector<std::vector<SheetLine>> rows;  // Table
+    std::string file;                          // Figure: the image, relative to the sheet
+    std::vector<std::string> lines;            // Preformatted: shown as they are
 };
 
 struct SheetDocument {

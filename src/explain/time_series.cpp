@@ -48,9 +48,12 @@ std::string csvField(const std::string& s) {
 
 const char* kindName(SampleKind k) {
     switch (k) {
-        case SampleKind::Sample: return "sample";
-        case SampleKind::BeforeImpact: return "before_impact";
-        case SampleKind::AfterImpact: return "after_impact";
+        case SampleKind::Sample:
+            return "sample";
+        case SampleKind::BeforeImpact:
+            return "before_impact";
+        case SampleKind::AfterImpact:
+            return "after_impact";
     }
     return "";
 }
@@ -58,17 +61,20 @@ const char* kindName(SampleKind k) {
 }  // namespace
 
 std::vector<TimeSample> sampleMotion(const SimulationResult& result, const TimeSeriesSettings& s) {
-    if (!(s.rate > 0) || !std::isfinite(s.rate)) throw std::invalid_argument("the rate must be a number greater than 0 Hz");
+    if (!(s.rate > 0) || !std::isfinite(s.rate))
+        throw std::invalid_argument("the rate must be a number greater than 0 Hz");
     if (!std::isfinite(s.from) || !std::isfinite(s.to) || !(s.to >= s.from))
         throw std::invalid_argument("the time range " + exact(s.from) + " s to " + exact(s.to) +
                                     " s is empty (--from must not be after --to)");
     // 1e-9 absorbs round-off in (to - from) * rate, so that 0 to 1 s at 60 Hz ends on k = 60.
     const double last = std::floor((s.to - s.from) * s.rate + 1e-9);
-    if (last + 1 > kMaxRows) throw std::invalid_argument("more than 10 million samples: lower --rate or shorten the range");
+    if (last + 1 > kMaxRows)
+        throw std::invalid_argument("more than 10 million samples: lower --rate or shorten the range");
 
     std::vector<double> impacts;
     for (const CollisionRecord& c : result.collisions)
-        if (c.time >= s.from && c.time <= s.to && (impacts.empty() || impacts.back() != c.time)) impacts.push_back(c.time);
+        if (c.time >= s.from && c.time <= s.to && (impacts.empty() || impacts.back() != c.time))
+            impacts.push_back(c.time);
 
     std::vector<TimeSample> out;
     size_t next = 0;  // the next impact to insert
@@ -101,7 +107,8 @@ Vec2 totalMomentum(const TimeSample& s) {
     return sum;
 }
 
-std::string timeSeriesCsv(const Lesson& lesson, const SimulationResult& result, const std::vector<TimeSample>& samples) {
+std::string timeSeriesCsv(const Lesson& lesson, const SimulationResult& result,
+                          const std::vector<TimeSample>& samples) {
     std::string out =
         "t_s,body,x_m,y_m,angle_rad,vx_m_per_s,vy_m_per_s,spin_rad_per_s,kinetic_energy_J,px_kg_m_per_s,"
         "py_kg_m_per_s,event\n";

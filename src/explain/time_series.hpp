@@ -11,14 +11,14 @@
 namespace impulse {
 
 struct TimeSeriesSettings {
-    double from = 0, to = 1;   // s, both ends included
-    double rate = 60;          // samples per second of lesson time
+    double from = 0, to = 1;  // s, both ends included
+    double rate = 60;         // samples per second of lesson time
 };
 
 enum class SampleKind { Sample, BeforeImpact, AfterImpact };
 
 struct TimeSample {
-    double time = 0;           // s
+    double time = 0;  // s
     SampleKind kind = SampleKind::Sample;
     std::vector<Body> bodies;  // every body at that instant
 };

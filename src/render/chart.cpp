@@ -203,8 +203,8 @@ ChartLayout layoutChart(const ChartSettings& settings, const std::vector<ChartSe
         L.x = makeAxis(settings.logX, xlo, xhi, target);
         double widest = 0;
         for (const auto& label : L.x.labels) widest = std::max(widest, textWidth(font, label, kTickSize * s));
-        const double spacing = L.x.ticks.size() > 1 ? plotW * (fraction(L.x, L.x.ticks[1]) - fraction(L.x, L.x.ticks[0]))
-                                                    : plotW;
+        const double spacing =
+            L.x.ticks.size() > 1 ? plotW * (fraction(L.x, L.x.ticks[1]) - fraction(L.x, L.x.ticks[0])) : plotW;
         if (spacing >= widest + kGap * s || target < 1) break;
     }
     return L;

@@ -14,15 +14,15 @@
 namespace impulse {
 
 struct ChartSeries {
-    std::string name;                 // legend entry
-    std::vector<double> x, y;         // same length
-    bool lines = true;                // join the points in order
-    bool points = true;               // mark each point
+    std::string name;                          // legend entry
+    std::vector<double> x, y;                  // same length
+    bool lines = true;                         // join the points in order
+    bool points = true;                        // mark each point
     std::optional<Rgba> color = std::nullopt;  // default: the theme's k-th body colour for series k
 };
 
 struct ChartSettings {
-    int width = 1280, height = 720;   // px
+    int width = 1280, height = 720;  // px
     std::string title, xLabel, yLabel;
     bool logX = false, logY = false;  // log10 axes with decade ticks
     std::string theme = "light";      // the project's themes (assets/theme-*.toml)
@@ -32,17 +32,17 @@ struct ChartSettings {
 // One axis as drawn: the range shown, the ticks and their labels.
 struct ChartAxis {
     bool log = false;
-    double min = 0, max = 1;            // data units (for a log axis: powers of ten)
-    std::vector<double> ticks;          // labelled ticks, in data units, increasing
-    std::vector<std::string> labels;    // one per tick
-    std::vector<double> minorTicks;     // log axes: 2..9 times each decade, and decades left unlabelled
+    double min = 0, max = 1;          // data units (for a log axis: powers of ten)
+    std::vector<double> ticks;        // labelled ticks, in data units, increasing
+    std::vector<std::string> labels;  // one per tick
+    std::vector<double> minorTicks;   // log axes: 2..9 times each decade, and decades left unlabelled
 };
 
 // Where everything goes, in pixels of the chart (y down, origin top-left).
 struct ChartLayout {
     double plotLeft = 0, plotTop = 0, plotRight = 0, plotBottom = 0;  // the plotting area
     ChartAxis x, y;
-    double scale = 1;                   // sizes are given at 720 lines and multiplied by this
+    double scale = 1;  // sizes are given at 720 lines and multiplied by this
     // A data point to pixels (log axes map log10 of the value linearly).
     Vec2 toPixel(double x, double y) const;
 };
