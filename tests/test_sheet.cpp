@@ -3,9 +3,13 @@
 // lesson's bodies: if anything were recomputed, the physical values would show instead.
 #include <doctest/doctest.h>
 
+#include <cctype>
+#include <filesystem>
+
 #include "explain/exercise_sheet.hpp"
 #include "explain/quiz_questions.hpp"
 #include "explain/sheet_document.hpp"
+#include "explain/solution_steps.hpp"
 #include "explain/time_series.hpp"
 
 using namespace impulse;
@@ -80,4 +84,23 @@ TEST_CASE("quiz answers come from the first collision record; static bodies are 
     REQUIRE(q.size() == 1);  // no rotation in this lesson, and the wall does not move
     CHECK(q[0].answers == std::vector<double>{1.5, -2.25});
     CHECK(q[0].components == std::vector<std::string>{"vx", "vy"});
+}
+
+TEST_CASE("the sheet's solution has every step of the worked solution, in order, for every bundled lesson") {
+    const auto lower = [](std::string s) {
+        for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+        return s;
+    };
+    for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
+        if (entry.path().extension() != ".toml") continue;
+        CAPTURE(entry.path().filename().string());
+        const Lesson lesson = loadLesson(entry.path().string());
+        const SimulationResult r = solveLesson(lesson);
+        std::vector<std::string> headings;
+        for (const SheetBlock& b : exerciseSheet(lesson, r, SheetSettings{}).blocks)
+            if (b.kind == SheetBlock::Kind::Heading && b.level == 3) headings.push_back(lower(b.text.at(0).text));
+        const std::vector<SolutionStep> steps = workedSolution(lesson, r);
+        REQUIRE(headings.size() == steps.size() - 1);  // the worked solution's first step is the data
+        for (size_t k = 1; k < steps.size(); ++k) CHECK(headings[k - 1] == lower(steps[k].title));
+    }
 }
