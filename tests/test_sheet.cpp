@@ -1,6 +1,7 @@
 // Exercise sheets, time series and quiz questions format the solver's records; they must never
-// recompute physics. Each test hands them a record with values no solver would produce for the
-// lesson's bodies: if anything were recomputed, the physical values would show instead.
+// recompute physics. The record tests hand them values no solver would produce for the lesson's
+// bodies: if anything were recomputed, the physical values would show instead. Also: escaping in
+// each sheet format, and the sheet keeping the worked solution's steps.
 #include <doctest/doctest.h>
 
 #include <cctype>
