@@ -63,7 +63,11 @@ add_library(impulse_explain STATIC
   src/explain/format.cpp
   src/explain/solution_steps.cpp
   src/explain/json_report.cpp
-  src/explain/stepped_summary.cpp)
+  src/explain/stepped_summary.cpp
+  src/explain/time_series.cpp
+  src/explain/sheet_document.cpp
+  src/explain/exercise_sheet.cpp
+  src/explain/quiz_questions.cpp)
 target_link_libraries(impulse_explain PUBLIC impulse_lesson nlohmann_json::nlohmann_json)
 
 # render: lessons to frames through OSMesa. The only module that touches OpenGL.
@@ -108,6 +112,7 @@ add_library(impulse_render STATIC
   src/render/video_pipe.cpp
   src/render/render_job.cpp
   src/render/chart.cpp
+  src/render/energy_chart.cpp
   ${IMPULSE_GENERATED}/embedded_shaders.hpp.stamp
   ${IMPULSE_GENERATED}/embedded_assets.hpp.stamp)
 target_include_directories(impulse_render PRIVATE ${IMPULSE_GENERATED})
@@ -141,6 +146,9 @@ add_executable(impulse
   src/cli/bench_measure.cpp
   src/cli/new_command.cpp
   src/cli/solver_flags.cpp
+  src/cli/run_command.cpp
+  src/cli/sheet_command.cpp
+  src/cli/quiz.cpp
   src/cli/step_through.cpp
   ${IMPULSE_GENERATED}/embedded_templates.hpp.stamp)
 target_include_directories(impulse PRIVATE ${IMPULSE_GENERATED})

@@ -21,6 +21,9 @@
 #include "new_command.hpp"
 #include "render_command.hpp"
 #include "solver_flags.hpp"
+#include "run_command.hpp"
+#include "sheet_command.hpp"
+#include "quiz.hpp"
 #include "step_through.hpp"
 
 using namespace impulse;
@@ -60,15 +63,16 @@ int solve(const Options& o, const std::string& argv0) {
     return 0;
 }
 
-int step(const Options& o, const std::string& argv0) {
+int step(const Options& o, const QuizSettings& quiz, const std::string& argv0) {
     const Lesson lesson = loadWithFlags(o.lesson, o, argv0);
     const LessonSolution solution = solveLessonWith(lesson);
-    if (solution.stepped) {  // no derivation to walk through
+    if (solution.stepped) {  // no derivation to walk through, nor a quiz on it
         std::cout << steppedSummary(lesson, solution)
                   << "\n(The step-by-step derivation is the exact solver's: impulse step LESSON --mode exact.)\n";
         return 0;
     }
     const SimulationResult& result = solution.result;
+    if (quiz.enabled) runQuiz(quizQuestions(lesson, result), std::cin, std::cout, quiz, !isatty(STDIN_FILENO));
     stepThrough(workedSolution(lesson, result), std::cin, std::cout, o.interactive || isatty(STDIN_FILENO));
     return 0;
 }
@@ -125,7 +129,9 @@ int main(int argc, char** argv) {
     app.footer("Examples:\n  impulse solve lessons/7.1-oblique-balls.toml\n  impulse step 7.2\n"
                "  impulse solve 7.1 --json\n  impulse validate lessons/*.toml\n"
                "  impulse render lessons/7.2-spinning-boxes.toml --out frames\n  impulse compare 7.1 --hz 120\n"
-               "  impulse bench --quick\n  impulse new my-lesson --template boxes\n  impulse lessons");
+               "  impulse bench --quick\n  impulse new my-lesson --template boxes\n  impulse lessons\n"
+               "  impulse run head-on-elastic --csv motion.csv --plot energy.png\n"
+               "  impulse sheet 7.2 --format tex --out sheets");
     Options o;
 
     CLI::App* solveCmd = app.add_subcommand("solve", "Print the worked solution of a lesson, as the exercise sheet does");
@@ -149,9 +155,14 @@ int main(int argc, char** argv) {
     stepCmd->add_flag("--interactive", o.interactive,
                       "Ask after each step even when standard input is not a terminal");
     addSolverFlags(stepCmd, o.solver);
+    QuizSettings quiz;
+    addQuizOptions(*stepCmd, quiz);
     stepCmd->footer("Keys: Enter or n = next step, b = back, q = quit.\n"
                     "When standard input is not a terminal, every step is printed and impulse exits.\n"
-                    "Example:\n  impulse step lessons/7.1-oblique-balls.toml");
+                    "--quiz first asks for the velocities (and spins) after the first collision, one line each,\n"
+                    "from the keyboard or a pipe, and says which components are off and by how much.\n"
+                    "Example:\n  impulse step lessons/7.1-oblique-balls.toml\n"
+                    "  impulse step 7.2 --quiz\n  printf '4.4 -3.2\\n5.6 3.2\\n' | impulse step 7.1 --quiz --tolerance 0.02");
 
     CLI::App* validateCmd = app.add_subcommand("validate", "Check lesson files without printing a solution");
     validateCmd->add_option("LESSON", o.lessons, "Lesson files")->required();
@@ -171,6 +182,11 @@ int main(int argc, char** argv) {
 
     NewOptions newOptions;
     CLI::App* newCmd = addNewCommand(app, newOptions);
+
+    RunCommandOptions runOptions;
+    CLI::App* runCmd = addRunCommand(app, runOptions);
+    SheetOptions sheetOptions;
+    CLI::App* sheetCmd = addSheetCommand(app, sheetOptions);
 
     app.add_subcommand("lessons", "List the bundled lessons with their titles")
         ->footer("Example:\n  impulse lessons");
@@ -203,12 +219,14 @@ int main(int argc, char** argv) {
     const std::string argv0 = argv[0];
     try {
         if (solveCmd->parsed()) return solve(o, argv0);
-        if (stepCmd->parsed()) return step(o, argv0);
+        if (stepCmd->parsed()) return step(o, quiz, argv0);
         if (validateCmd->parsed()) return validate(o, argv0);
         if (renderCmd->parsed()) return runRender(renderOptions, argv0);
         if (compareCmd->parsed()) return runCompare(compareOptions, argv0);
         if (benchCmd->parsed()) return runBench(benchOptions, argv0);
         if (newCmd->parsed()) return runNew(newOptions);
+        if (runCmd->parsed()) return runRun(runOptions, argv0);
+        if (sheetCmd->parsed()) return runSheet(sheetOptions, argv0);
         return listLessons(argv0);
     } catch (const LessonError& e) {
         std::cerr << e.what() << "\n";
