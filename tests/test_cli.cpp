@@ -846,3 +846,80 @@ TEST_CASE("cli: solve shows each body's own restitution and the rule that combin
     CHECK(doc["restitution_rule"] == "min(e1, e2)");
     CHECK(doc["collisions"][0]["restitution"].get<double>() == 0.3);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Choosing the solver: [solver] mode and the --mode flags
+
+TEST_CASE("cli: solve --mode stepped runs the time-stepped solver, says so, and keeps the cradle's impacts exact") {
+    const RunResult r = runImpulse({"solve", "newtons-cradle", "--mode", "stepped", "--json"});
+    REQUIRE(r.code == 0);
+    nlohmann::json doc;
+    REQUIRE_NOTHROW(doc = nlohmann::json::parse(r.out));
+    CHECK(doc["solver"]["mode"] == "stepped");
+    CHECK(doc["solver"]["settings"]["rate_hz"] == 60.0);
+    // The balls hang 1 mm apart, so each meets the next from apart: three impacts of equal
+    // masses at e = 1, each passing the 2 m/s on (v1' = 0, v2' = v1).
+    const auto& c = doc["collisions"];
+    REQUIRE(c.size() == 3);
+    for (const auto& collision : c) {
+        CHECK(std::abs(collision["after"][0]["velocity"][0].get<double>() - 0.0) < 1e-12);
+        CHECK(std::abs(collision["after"][1]["velocity"][0].get<double>() - 2.0) < 1e-12);
+    }
+    const RunResult text = runImpulse({"solve", "newtons-cradle", "--mode", "stepped", "--rate", "120"});
+    CHECK(text.out.find("time-stepped solver, 120 Hz") != std::string::npos);
+}
+
+TEST_CASE("cli: the time-stepped solver needs a duration, and says so naming the file") {
+    const RunResult r = runImpulse({"solve", "7.1", "--mode", "stepped"});
+    CHECK(r.code == 1);
+    CHECK(r.err.find("7.1-oblique-balls.toml") != std::string::npos);
+    CHECK(r.err.find("duration") != std::string::npos);
+}
+
+TEST_CASE("cli: auto runs the exact solver where it can, and the stepped one for a stack, saying why") {
+    const RunResult exact = runImpulse({"solve", "7.1", "--json"});
+    REQUIRE(exact.code == 0);
+    CHECK(nlohmann::json::parse(exact.out)["solver"]["mode"] == "exact");
+    const RunResult stack = runImpulse({"solve", "ball-hits-a-stack"});
+    REQUIRE(stack.code == 0);
+    CHECK(stack.out.find("time-stepped solver") != std::string::npos);
+    CHECK(stack.out.find("auto: the exact solver stopped") != std::string::npos);
+    const RunResult forced = runImpulse({"solve", "ball-hits-a-stack", "--mode", "exact"});
+    CHECK(forced.code == 1);  // the exact solver, asked for, cannot model the stack
+    CHECK(forced.err.find("resting on moving bodies") != std::string::npos);
+}
+
+TEST_CASE("cli: solver flags are checked") {
+    const RunResult mode = runImpulse({"solve", "7.1", "--mode", "steped"});
+    CHECK(mode.code == 2);
+    CHECK(mode.err.find("--mode") != std::string::npos);
+    CHECK(runImpulse({"solve", "7.1", "--rate", "0"}).code == 2);
+    CHECK(runImpulse({"solve", "7.1", "--substeps", "0"}).code == 2);
+    CHECK(runImpulse({"solve", "7.1", "--continuous", "sometimes"}).code == 2);
+}
+
+TEST_CASE("cli: bench LESSON measures the stepped solver against the exact one") {
+    const fs::path out = fs::temp_directory_path() / ("impulse_cli_bench_" + std::to_string(::getpid()));
+    const RunResult r = runImpulse({"bench", "newtons-cradle", "--repeats", "1", "--json", "--out", out.string()});
+    REQUIRE(r.code == 0);
+    const nlohmann::json doc = nlohmann::json::parse(r.out);
+    bool sawDefault = false, sawDiscrete = false;
+    for (const auto& row : doc["rows"]) {
+        if (row["engine"] != "impulse") continue;
+        CHECK(row["us_per_step"].get<double>() > 0);
+        const double error = row["metrics"]["velocity_error"].get<double>();
+        if (row["default"] == true) {
+            sawDefault = true;
+            CHECK(error < 1e-9);  // impacts from apart are exact at any step
+        }
+        if (row["label"] == "continuous=off") {
+            sawDiscrete = true;
+            CHECK(error > 1e-3);  // caught late, once overlapping: the metric does see errors
+        }
+    }
+    CHECK(sawDefault);
+    CHECK(sawDiscrete);
+    CHECK(fs::exists(out / "bench.csv"));
+    CHECK(fs::exists(out / "bench.json"));
+    fs::remove_all(out);
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lesson/solver_choice.hpp"
 #include "render_error.hpp"
 
 namespace impulse {
@@ -22,14 +23,16 @@ std::pair<double, double> defaultTimeRange(const SimulationResult& r, std::optio
 }
 
 SimulationResult motionUpTo(const Lesson& lesson, const SimulationResult& first, double end) {
-    WorldSettings ws = lesson.settings;
-    ws.duration = std::max(end, lesson.settings.duration.value_or(0.0));
-    if (!(*ws.duration > 0)) return first;
-    SimulationResult result = simulate(lesson.bodies, ws);
-    if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents)
-        throw RenderError("the motion cannot be computed up to t = " + std::to_string(*ws.duration) + " s: " +
-                          result.problem + " (choose a shorter range with --to)");
-    return result;
+    // The same solver the lesson chooses ([solver], auto), run for the longer time.
+    Lesson longer = lesson;
+    longer.settings.duration = std::max(end, lesson.settings.duration.value_or(0.0));
+    if (!(*longer.settings.duration > 0)) return first;
+    try {
+        return solveLessonWith(longer).result;
+    } catch (const LessonError& e) {
+        throw RenderError("the motion cannot be computed up to t = " + std::to_string(*longer.settings.duration) +
+                          " s: " + e.message() + " (choose a shorter range with --to)");
+    }
 }
 
 Timeline makeTimeline(const SimulationResult& r, const RenderSettings& s, std::optional<double> duration) {
