@@ -217,25 +217,31 @@ int benchScenes(const BenchOptions& o) {
     budget.timedSteps = o.quick ? 500 : 2000;
     std::vector<BenchRow> rows;
     const std::vector<EngineSetting> settings = sweep(o.quick);
+    auto wanted = [&](const std::string& scene) {
+        return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), scene) != o.scenes.end();
+    };
     auto progress = [&](const std::string& what) {
         if (!o.json) std::cerr << "  " << what << "\n";
     };
     for (const EngineSetting& s : settings) {
         progress(s.engine + " " + s.label);
-        rows.push_back(benchElasticGas(s, budget));
-        rows.push_back(benchPour(s, budget));
-        rows.push_back(benchPyramid(s, budget));
-        rows.push_back(benchSeedGap(s));
+        // Box2D's bullet flag is continuous collision for every moving pair: it is what the seed
+        // exercise with a gap needs, and takes minutes on a pile of 1000 bullets.
+        if (wanted("seed-7.1-gap")) rows.push_back(benchSeedGap(s));
+        if (s.box2dBullet) continue;
+        if (wanted("elastic-gas-100")) rows.push_back(benchElasticGas(s, budget));
+        if (wanted("pour-1000")) rows.push_back(benchPour(s, budget));
+        if (wanted("pyramid-20")) rows.push_back(benchPyramid(s, budget));
     }
     long rssAfterBuild = 0;
-    for (int n : {100, 1000, 10000})
+    for (int n : wanted("scaling") ? std::vector<int>{100, 1000, 10000} : std::vector<int>{})
         for (const EngineSetting& s : {impulseDefault(), box2dDefault()}) {
             if (s.engine == "box2d" && !box2dAvailable()) continue;
             progress("scaling " + std::to_string(n) + " " + s.engine);
             rows.push_back(benchScaling(n, s, budget));
         }
     // Memory: 10,000 bodies, resident size early in a long run and at its end (no growth).
-    {
+    if (wanted("memory")) {
         progress("memory, 10,000 bodies");
         const long before = residentKiB();
         const Scene gas = elasticGas(10000, 1);
@@ -272,9 +278,11 @@ int benchScenes(const BenchOptions& o) {
     }
     printTable(std::cout, rows);
     printVerdicts(std::cout, rows);
-    std::cout << "Memory, 10,000 bodies: resident " << rows.back().metrics["rss_at_step_100_kib"] << " KiB at step 100, "
-              << rows.back().metrics["rss_at_end_kib"] << " KiB at step " << rows.back().metrics["steps"]
-              << "; peak of the whole benchmark " << rows.back().metrics["peak_rss_kib"] << " KiB\n";
+    if (wanted("memory"))
+        std::cout << "Memory, 10,000 bodies: resident " << rows.back().metrics["rss_at_step_100_kib"]
+                  << " KiB at step 100, " << rows.back().metrics["rss_at_end_kib"] << " KiB at step "
+                  << rows.back().metrics["steps"] << "; peak of the whole benchmark "
+                  << rows.back().metrics["peak_rss_kib"] << " KiB\n";
     std::cout << "Wrote " << jsonPath << ", " << csvPath;
     for (const auto& c : charts) std::cout << ", " << c;
     std::cout << "\n";
@@ -330,6 +338,10 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
     cmd->add_flag("--quick", o.quick, "A reduced sweep (under a minute)");
     cmd->add_flag("--json", o.json, "Print the rows as JSON instead of the table");
     cmd->add_option("--out", o.out, "Folder for bench.json, bench.csv and the charts")->capture_default_str();
+    cmd->add_option("--scene", o.scenes,
+                    "Only these scenes (repeatable): elastic-gas-100, pour-1000, pyramid-20, seed-7.1-gap, "
+                    "scaling, memory")
+        ->check(CLI::IsMember({"elastic-gas-100", "pour-1000", "pyramid-20", "seed-7.1-gap", "scaling", "memory"}));
     cmd->add_option("--repeats", o.repeats, "Timed repeats per point (median; default 3, 1 with --quick)")
         ->check(CLI::Range(1, 100));
     cmd->footer(

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -14,6 +15,7 @@ struct BenchOptions {
     bool json = false;           // print the JSON instead of the table
     std::string out = "bench-results";  // CSV, JSON and chart PNGs go here
     int repeats = 0;             // 0: 3 (1 with --quick)
+    std::vector<std::string> scenes;  // only these benchmark scenes (empty: all)
 };
 
 CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options);

@@ -57,6 +57,9 @@ void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector
             cp.normalMass = effectiveMass(A, B, cp, c.normal, rotation);
             cp.tangentMass = effectiveMass(A, B, cp, t, rotation);
             cp.maxNormalImpulse = 0;
+            cp.rnA = cross(cp.rA, c.normal), cp.rnB = cross(cp.rB, c.normal);
+            cp.rtA = cross(cp.rA, t), cp.rtB = cross(cp.rB, t);
+            cp.rdA = cp.rA.dot(c.normal), cp.rdB = cp.rB.dot(c.normal);
             // Saved before gravity acts in this step, so the bounce does not gain the speed
             // gravity adds during the step (the cause of Box2D 2.4's growing bounces).
             cp.relativeVelocity = relativeVelocity(A, B, cp).dot(c.normal);
@@ -82,8 +85,9 @@ void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::vect
 
 void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
                    const ContactSolveSettings& s, bool useBias) {
-    // The innermost loop of the stepped solver, written out in scalars: the two bodies' velocities
-    // live in locals for the whole contact and are written back once.
+    // The innermost loop of the stepped solver, written out in scalars with the arms' cross and
+    // dot products taken once per step (prepareContacts): the two bodies' velocities live in
+    // locals for the whole contact and are written back once.
     for (ContactConstraint& c : contacts) {
         SolverBody& A = bodies[c.a];
         SolverBody& B = bodies[c.b];
@@ -97,12 +101,12 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
         bool pushed = false;
         for (int i = 0; i < c.pointCount; ++i) {
             ContactPointConstraint& cp = c.points[i];
-            const double rAx = cp.rA.x(), rAy = cp.rA.y(), rBx = cp.rB.x(), rBy = cp.rB.y();
             // Separation now: the start-of-step separation plus how far the two material points
-            // moved apart along n since (the centres' displacement plus the turn of the arms).
-            const double shiftAx = (A.cosDq - 1) * rAx - A.sinDq * rAy, shiftAy = A.sinDq * rAx + (A.cosDq - 1) * rAy;
-            const double shiftBx = (B.cosDq - 1) * rBx - B.sinDq * rBy, shiftBy = B.sinDq * rBx + (B.cosDq - 1) * rBy;
-            const double sep = cp.baseSeparation + dCentres + (shiftBx - shiftAx) * nx + (shiftBy - shiftAy) * ny;
+            // moved apart along n since: the centres' displacement plus the turn of the arms,
+            // (R(q) r - r) . n = (cos q - 1)(r . n) + sin q (r x n).
+            const double shiftA = (A.cosDq - 1) * cp.rdA + A.sinDq * cp.rnA;
+            const double shiftB = (B.cosDq - 1) * cp.rdB + B.sinDq * cp.rnB;
+            const double sep = cp.baseSeparation + dCentres + shiftB - shiftA;
 
             double bias = 0, massScale = 1, impulseScale = 0;
             if (sep > 0) {
@@ -112,18 +116,16 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
                 massScale = c.softness.massScale;
                 impulseScale = c.softness.impulseScale;
             }
-            // Normal velocity of B's material point relative to A's: (vB + wB x rB - vA - wA x rA) . n
-            const double dvx = (vBx - wB * rBy) - (vAx - wA * rAy), dvy = (vBy + wB * rBx) - (vAy + wA * rAx);
-            const double vn = dvx * nx + dvy * ny;
+            // Normal velocity of B's material point relative to A's: (vB - vA) . n + wB (rB x n) - wA (rA x n)
+            const double vn = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * cp.rnB - wA * cp.rnA;
             const double newImpulse =
                 std::max(cp.normalImpulse - cp.normalMass * massScale * (vn + bias) - impulseScale * cp.normalImpulse, 0.0);
             const double impulse = newImpulse - cp.normalImpulse;
             cp.normalImpulse = newImpulse;
             cp.maxNormalImpulse = std::max(cp.maxNormalImpulse, impulse);
             if (impulse == 0) continue;
-            const double Px = impulse * nx, Py = impulse * ny;
-            vAx -= mA * Px, vAy -= mA * Py, wA -= iA * (rAx * Py - rAy * Px);
-            vBx += mB * Px, vBy += mB * Py, wB += iB * (rBx * Py - rBy * Px);
+            vAx -= mA * impulse * nx, vAy -= mA * impulse * ny, wA -= iA * impulse * cp.rnA;
+            vBx += mB * impulse * nx, vBy += mB * impulse * ny, wB += iB * impulse * cp.rnB;
             pushed = true;
         }
         if (s.friction && c.friction != 0) {
@@ -131,17 +133,14 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
             const double tx = ny, ty = -nx;
             for (int i = 0; i < c.pointCount; ++i) {
                 ContactPointConstraint& cp = c.points[i];
-                const double rAx = cp.rA.x(), rAy = cp.rA.y(), rBx = cp.rB.x(), rBy = cp.rB.y();
-                const double dvx = (vBx - wB * rBy) - (vAx - wA * rAy), dvy = (vBy + wB * rBx) - (vAy + wA * rAx);
-                const double vt = dvx * tx + dvy * ty;
+                const double vt = (vBx - vAx) * tx + (vBy - vAy) * ty + wB * cp.rtB - wA * cp.rtA;
                 const double limit = c.friction * cp.normalImpulse;
                 const double newImpulse = std::clamp(cp.tangentImpulse - cp.tangentMass * vt, -limit, limit);
                 const double impulse = newImpulse - cp.tangentImpulse;
                 cp.tangentImpulse = newImpulse;
                 if (impulse == 0) continue;
-                const double Px = impulse * tx, Py = impulse * ty;
-                vAx -= mA * Px, vAy -= mA * Py, wA -= iA * (rAx * Py - rAy * Px);
-                vBx += mB * Px, vBy += mB * Py, wB += iB * (rBx * Py - rBy * Px);
+                vAx -= mA * impulse * tx, vAy -= mA * impulse * ty, wA -= iA * impulse * cp.rtA;
+                vBx += mB * impulse * tx, vBy += mB * impulse * ty, wB += iB * impulse * cp.rtB;
                 pushed = true;
             }
         }

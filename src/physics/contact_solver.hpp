@@ -52,6 +52,10 @@ struct ContactPointConstraint {
     double maxNormalImpulse = 0; // largest single normal impulse this step (did it ever push?)
     double relativeVelocity = 0; // m/s, normal velocity before the step
     Vec2 localAnchorA = Vec2::Zero();  // in A's frame, to match the point next step (warm start)
+    // Fixed for the step, so the inner loop only multiplies (prepareContacts):
+    double rnA = 0, rnB = 0;   // rA x n, rB x n: (w x r) . n = w (r x n)
+    double rtA = 0, rtB = 0;   // rA x t, rB x t
+    double rdA = 0, rdB = 0;   // rA . n, rB . n: the turned arm R(q) r gives (R r) . n = cos q (r . n) + sin q (r x n)
 };
 
 struct ContactConstraint {

@@ -153,12 +153,23 @@ void SteppedWorld::findCandidatePairs() {
 // step, with impulses carried over from the last step where the same points persist.
 void SteppedWorld::updateContacts() {
     std::swap(previous_, contacts_);
+    cursor_ = 0;
     contacts_.clear();
     impactEvents_.clear();
     impacts_.clear();
     ToiSettings toi;
     toi.tolerance = toiTolerance();
     pairHasContact_.assign(pairs_.size(), 0);
+    // First the lasting contacts, which mark the moving bodies that have one; then the pairs
+    // coming from apart, which are impacts unless they run into a marked body (below).
+    std::vector<char> inContact(bodies_.size(), 0);
+    struct Approach {
+        size_t pair;
+        Manifold m;
+        double margin;
+        bool atStart;  // touching already, met right at the end of the last step
+    };
+    std::vector<Approach> approaching;
     for (size_t pair = 0; pair < pairs_.size(); ++pair) {
         const auto [a, b] = pairs_[pair];
         // Speculative margin: the most the pair can close in one step.
@@ -167,10 +178,6 @@ void SteppedWorld::updateContacts() {
         const Manifold m = collide(bodies_[a], bodies_[b], std::max(margin, slop_));
         if (m.separation > margin) continue;
         stats_.maxPenetration = std::max(stats_.maxPenetration, -m.separation);
-        // Apart: the exact time of impact says whether, and when, they meet in this step; the impact
-        // is resolved as an event (resolveImpacts). A pair that does not meet gets no speculative
-        // contact, whose straight-line prediction along the start normal would push too early and
-        // along the wrong normal.
         // A contact that already existed last step stays with the soft solver while it is within
         // the slop (resting bodies hover there); only pairs coming from apart are impacts.
         // So does a pair that is near and closing too slowly to bounce (a pile settling; with
@@ -181,20 +188,45 @@ void SteppedWorld::updateContacts() {
         const Vec2 x = m.points[0].point;
         const double approach = (bodies_[a].pointVelocity(x) - bodies_[b].pointVelocity(x)).dot(m.normal);
         const bool settling = m.separation <= 4 * slop_ && approach < threshold_ && (approach > 0 || threshold_ > 0);
-        // A new pair that starts the step touching and closing (it met right at the end of the
-        // last step) is an impact at t = 0.
-        if (settings_.continuous == Continuous::TimeOfImpact && !settling && !hadContact(a, b) &&
-            std::abs(m.separation) <= toiTolerance() && approach > 0) {
+        if (settings_.continuous == Continuous::TimeOfImpact && !settling) {
+            // A new pair that starts the step touching and closing met right at the end of the
+            // last step: an impact at t = 0.
+            const bool atStart = !hadContact(a, b) && std::abs(m.separation) <= toiTolerance() && approach > 0;
+            if (atStart || m.separation > touching) {
+                approaching.push_back({pair, m, margin, atStart});
+                continue;
+            }
+        }
+        if ((pairHasContact_[pair] = addContact(a, b, m, margin))) {
+            inContact[a] |= !bodies_[a].isStatic;
+            inContact[b] |= !bodies_[b].isStatic;
+        }
+    }
+    // A pair apart at the start meets in this step: an exact event (resolveImpacts) between
+    // bodies that are free. A body already in lasting contact (part of a pile or a stack) passes
+    // an impact on through its contacts within the same step, which only the contact solver can
+    // do: such a pair gets a speculative contact instead. A pair that does not meet gets nothing:
+    // a speculative contact's straight-line prediction would push too early, along the wrong
+    // normal.
+    const size_t lasting = contacts_.size();
+    for (const Approach& p : approaching) {
+        const auto [a, b] = pairs_[p.pair];
+        if (inContact[a] || inContact[b]) {
+            pairHasContact_[p.pair] = addContact(a, b, p.m, p.margin);
+            continue;
+        }
+        if (p.atStart) {
             impactEvents_.push_back({0.0, a, b});
             continue;
         }
-        if (settings_.continuous == Continuous::TimeOfImpact && m.separation > touching && !settling) {
-            const std::optional<double> t = meetingTime(bodies_[a], a, bodies_[b], b, h_, toi);
-            if (t) impactEvents_.push_back({*t, a, b});
-            continue;
-        }
-        pairHasContact_[pair] = addContact(a, b, m, margin);
+        const std::optional<double> t = meetingTime(bodies_[a], a, bodies_[b], b, h_, toi);
+        if (t) impactEvents_.push_back({*t, a, b});
     }
+    // Both runs are in (a, b) order; merged, so the next step can look contacts up by pair.
+    std::inplace_merge(contacts_.begin(), contacts_.begin() + long(lasting), contacts_.end(),
+                       [](const ContactConstraint& x, const ContactConstraint& y) {
+                           return std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b);
+                       });
     stats_.contacts = int(contacts_.size());
     for (const ContactConstraint& c : contacts_) stats_.points += c.pointCount;
 }
@@ -326,23 +358,26 @@ void SteppedWorld::setVirtualStart(int i, const Body& atImpact, double t) {
     s.sinDq = std::sin(s.dq);
 }
 
-bool SteppedWorld::hadContact(int a, int b) const {
+// The last step's contact of pair (a, b), or null. Pairs are asked for mostly in increasing
+// order, so a cursor walks forward and falls back to a binary search when asked out of order.
+const ContactConstraint* SteppedWorld::previousContact(int a, int b) const {
     const auto key = std::make_pair(a, b);
-    const auto old = std::lower_bound(previous_.begin(), previous_.end(), key, [](const ContactConstraint& c, const auto& k) {
-        return std::make_pair(c.a, c.b) < k;
-    });
-    return old != previous_.end() && old->a == a && old->b == b;
+    auto before = [](const ContactConstraint& c, const std::pair<int, int>& k) { return std::make_pair(c.a, c.b) < k; };
+    if (cursor_ > previous_.size() || (cursor_ > 0 && !before(previous_[cursor_ - 1], key)))
+        cursor_ = size_t(std::lower_bound(previous_.begin(), previous_.end(), key, before) - previous_.begin());
+    while (cursor_ < previous_.size() && before(previous_[cursor_], key)) ++cursor_;
+    if (cursor_ < previous_.size() && previous_[cursor_].a == a && previous_[cursor_].b == b) return &previous_[cursor_];
+    return nullptr;
 }
+
+bool SteppedWorld::hadContact(int a, int b) const { return previousContact(a, b) != nullptr; }
 
 // Warm start: a point that persists from the last step (same pair, anchor on body A within a
 // small distance) starts from the impulse it ended with.
 void SteppedWorld::carryImpulses(ContactConstraint& fresh) {
     if (!settings_.warmStart) return;
-    const auto key = std::make_pair(fresh.a, fresh.b);
-    const auto old = std::lower_bound(previous_.begin(), previous_.end(), key, [](const ContactConstraint& c, const auto& k) {
-        return std::make_pair(c.a, c.b) < k;
-    });
-    if (old == previous_.end() || old->a != fresh.a || old->b != fresh.b) return;
+    const ContactConstraint* old = previousContact(fresh.a, fresh.b);
+    if (!old) return;
     if (old->normal.dot(fresh.normal) < 0.95) return;  // the contact turned: start afresh
     const double near = 0.1 * std::min(radius_[fresh.a], radius_[fresh.b]) + 2 * slop_;
     for (int i = 0; i < fresh.pointCount; ++i) {

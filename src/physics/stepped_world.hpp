@@ -86,6 +86,8 @@ private:
     };
     void carryImpulses(ContactConstraint& fresh);
     bool hadContact(int a, int b) const;  // the pair had a contact constraint in the last step
+    const ContactConstraint* previousContact(int a, int b) const;
+    mutable size_t cursor_ = 0;          // previousContact's place in previous_
 
     std::vector<Body> bodies_;
     SteppedSettings settings_;
