@@ -34,6 +34,7 @@ add_library(impulse_physics STATIC
   src/physics/corner_roll.cpp
   src/physics/pivot_contact.cpp
   src/physics/resting_contact.cpp
+  src/physics/finite_state.cpp
   src/physics/world.cpp)
 target_include_directories(impulse_physics PUBLIC src)
 target_link_libraries(impulse_physics PUBLIC Eigen3::Eigen)

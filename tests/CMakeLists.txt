@@ -51,3 +51,13 @@ if(TARGET impulse_reference)
   add_dependencies(reference_tests impulse)
   doctest_discover_tests(reference_tests PROPERTIES LABELS reference)
 endif()
+
+# The stability suite (CTest label `stability`): each extreme with its stated promise, checked
+# against closed forms, and the measured figures printed as "FIGURE | ..." lines.
+add_executable(stability_tests main.cpp test_non_finite.cpp)
+target_link_libraries(stability_tests PRIVATE impulse_lesson doctest::doctest)
+target_compile_definitions(stability_tests PRIVATE
+  IMPULSE_EXE="$<TARGET_FILE:impulse>"
+  IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
+add_dependencies(stability_tests impulse)
+doctest_discover_tests(stability_tests PROPERTIES LABELS stability)

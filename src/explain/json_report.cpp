@@ -16,6 +16,7 @@ const char* stopName(StopReason r) {
         case StopReason::NoMoreCollisions: return "no_more_collisions";
         case StopReason::Stalled: return "stalled";
         case StopReason::TooManyEvents: return "too_many_events";
+        case StopReason::NonFinite: return "non_finite";
     }
     return "";
 }

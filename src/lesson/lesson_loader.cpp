@@ -368,6 +368,17 @@ Lesson loadLesson(const std::string& path) { return parseLesson(readFile(path), 
 
 SimulationResult solveLesson(const Lesson& lesson) {
     SimulationResult result = simulate(lesson.bodies, lesson.settings);
+    if (const auto& bad = result.nonFinite) {
+        // The loader's ranges keep a lesson's own numbers finite; this is what is left: a
+        // combination of them that overflows double precision (or a solver bug). Never printed
+        // as an answer.
+        std::ostringstream msg;
+        msg << "the solver stopped: the " << bad->quantity << " of body \"" << lesson.names.at(bad->body) << "\" became "
+            << bad->value << " at t = " << bad->time
+            << " s (double precision overflowed); no answer is printed rather than a wrong one";
+        throw LessonError(lesson.path, lesson.bodyLocations.at(bad->body),
+                          "body[" + std::to_string(bad->body + 1) + "]", msg.str());
+    }
     if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents) {
         std::string msg = "the event-driven solver cannot continue: " + result.problem;
         if (result.problemBodies[0] >= 0)

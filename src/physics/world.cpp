@@ -87,9 +87,11 @@ public:
         double t = 0;
         // The state as given, before anything at t = 0 is resolved: what came before the first
         // instant (stateAt(t < 0): the approach of bodies that start touching).
+        if (!stateIsFinite(t)) return finish();
         pushKeyframe(t);
         resolveContactsAt(t);
         updateRests();
+        if (!stateIsFinite(t)) return finish();
         pushKeyframe(t);
         const double end = settings_.duration.value_or(kInf);
         int sameInstant = 0;
@@ -100,15 +102,20 @@ public:
             }
             const double next = nextEventTime(t, end);
             if (next == kInf || next >= end) {
-                if (end < kInf) advanceAll(end - t), t = end;
                 result_.stop = settings_.duration ? StopReason::Duration : StopReason::NoMoreCollisions;
+                if (end < kInf) {
+                    advanceAll(end - t), t = end;
+                    if (!stateIsFinite(t)) return finish();
+                }
                 break;
             }
             sameInstant = (next - t <= 1e-15 * std::max(1.0, t)) ? sameInstant + 1 : 0;
             advanceAll(next - t);
             t = next;
+            if (!stateIsFinite(t)) return finish();
             resolveContactsAt(t);
             updateRests();
+            if (!stateIsFinite(t)) return finish();
             pushKeyframe(t);
             if (sameInstant > 1000) {
                 stall(t, "a contact keeps recurring at one instant");
@@ -127,6 +134,32 @@ public:
     }
 
 private:
+    // Phase: stop at the first NaN or infinity, in a body or in a collision just recorded, before
+    // it can reach another body. The records that carry it are dropped: nothing non-finite is
+    // handed out.
+    bool stateIsFinite(double t) {
+        std::optional<NonFiniteValue> bad;
+        auto& records = result_.collisions;
+        for (auto it = records.begin(); it != records.end();) {
+            auto inRecord = it->time == t ? firstNonFinite(*it) : std::nullopt;
+            if (inRecord && !bad) bad = inRecord;
+            it = inRecord ? records.erase(it) : it + 1;
+        }
+        if (auto inBody = firstNonFinite(bodies_, t)) bad = inBody;
+        if (!bad) return true;
+        result_.stop = StopReason::NonFinite;
+        result_.nonFinite = bad;
+        result_.problem = describe(*bad);
+        result_.problemBodies = {bad->body, -1};
+        return false;
+    }
+
+    // The run as far as it was finite: it ends at the last keyframe kept.
+    SimulationResult finish() {
+        result_.endTime = result_.keyframes.empty() ? 0.0 : result_.keyframes.back().time;
+        return std::move(result_);
+    }
+
     Acceleration accelerationOf(int i) const {
         const Body& b = bodies_[i];
         if (b.isStatic || !result_.models.gravity) return {};
@@ -447,6 +480,7 @@ SimulationResult simulate(const std::vector<Body>& bodies, const WorldSettings& 
 
 std::vector<Body> stateAt(const SimulationResult& result, double t) {
     const auto& ks = result.keyframes;
+    if (ks.empty()) return {};
     auto it = std::upper_bound(ks.begin(), ks.end(), t, [](double x, const Keyframe& k) { return x < k.time; });
     const Keyframe& k = (it == ks.begin()) ? ks.front() : *std::prev(it);
     std::vector<Body> out;

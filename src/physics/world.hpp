@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "body.hpp"
+#include "finite_state.hpp"
 #include "models.hpp"
 #include "motion.hpp"
 #include "trace.hpp"
@@ -36,6 +37,7 @@ enum class StopReason {
     NoMoreCollisions, // nothing will ever collide again
     Stalled,          // a contact kept recurring at one instant (see `problem`)
     TooManyEvents,    // more than maxEvents events
+    NonFinite,        // a number became NaN or infinite (see nonFinite); nothing after it is kept
 };
 
 struct SimulationResult {
@@ -52,6 +54,9 @@ struct SimulationResult {
     double endTime = 0;
     std::string problem;         // for Stalled / TooManyEvents: what happened, where
     std::array<int, 2> problemBodies{-1, -1};  // the pair involved, when known
+    // For NonFinite: which body, when, and what. Every keyframe and collision record kept is
+    // finite; keyframes is empty when the state given at t = 0 already is not.
+    std::optional<NonFiniteValue> nonFinite;
 };
 
 // Which models the scene needs (see models.hpp).
@@ -79,9 +84,13 @@ std::vector<Overlap> findOverlaps(const std::vector<Body>& bodies, double tolera
 // (recorded as restingContact) and then rests: it slides along the face under the tangential
 // part of gravity until it reaches the face's end. The infinitely many bounces of a ball
 // bouncing to rest therefore end after finitely many events.
+//
+// Non-finite numbers never leave it: the state given, and every state after an event or a
+// flight, is checked (finite_state.hpp); the first NaN or infinity stops the run with
+// StopReason::NonFinite, naming the body, the time and the quantity.
 SimulationResult simulate(const std::vector<Body>& bodies, const WorldSettings& settings);
 
-// Every body at time t, from the keyframes: for t < 0, the given state extrapolated backwards
+// Every body at time t, from the keyframes (none if there are none): for t < 0, the given state extrapolated backwards
 // (the bodies' approach, under the same accelerations, ignoring any earlier collision).
 std::vector<Body> stateAt(const SimulationResult& result, double t);
 

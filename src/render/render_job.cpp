@@ -139,7 +139,8 @@ SimulationResult motionFor(const Lesson& lesson, RenderSettings& s, const Render
     ws.duration = end;
     if (!(end > 0)) return first;
     SimulationResult result = simulate(lesson.bodies, ws);
-    if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents)
+    if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents ||
+        result.stop == StopReason::NonFinite)
         throw RenderError("the motion cannot be computed up to t = " + std::to_string(end) + " s: " + result.problem +
                           " (render a shorter range with --to)");
     return result;
