@@ -35,6 +35,9 @@ add_library(impulse_physics STATIC
   src/physics/pivot_contact.cpp
   src/physics/resting_contact.cpp
   src/physics/finite_state.cpp
+  src/physics/state_hash.cpp
+  src/physics/finite_state.cpp
+  src/physics/state_hash.cpp
   src/physics/world.cpp)
 target_include_directories(impulse_physics PUBLIC src)
 target_link_libraries(impulse_physics PUBLIC Eigen3::Eigen)

@@ -4,6 +4,7 @@
 #include <csignal>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -14,6 +15,7 @@
 #include "lesson/bundled_lessons.hpp"
 #include "lesson/lesson.hpp"
 #include "lesson/suggest.hpp"
+#include "physics/state_hash.hpp"
 #include "compare_command.hpp"
 #include "render_command.hpp"
 #include "step_through.hpp"
@@ -30,12 +32,21 @@ struct Options {
     std::string lesson;
     std::vector<std::string> lessons;
     bool json = false;
+    bool stateHash = false;
     bool interactive = false;
 };
 
 int solve(const Options& o, const std::string& argv0) {
     const Lesson lesson = loadLesson(resolveLessonArgument(o.lesson, argv0));
     const SimulationResult result = solveLesson(lesson);
+    if (o.stateHash) {
+        // 16 hex digits, for the determinism tests (tests/test_stability.cpp) and for anyone
+        // checking that two machines or builds agree to the last bit.
+        char hex[17];
+        std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(stateHash(result.keyframes.back().bodies)));
+        std::cout << hex << "\n";
+        return 0;
+    }
     if (o.json) std::cout << jsonReport(lesson, result).dump(2) << "\n";
     else std::cout << solutionText(workedSolution(lesson, result));
     return 0;
@@ -109,6 +120,9 @@ int main(int argc, char** argv) {
                        "normal (from the first named body to the second), impulse (the first body receives "
                        "+impulse*normal; negative when approaching), before/after velocities, the per-point trace "
                        "and the conservation audit");
+    solveCmd->add_flag("--state-hash", o.stateHash,
+                       "Print only a 64-bit FNV-1a hash of the bits of every body's final position, angle, "
+                       "velocity and spin (16 hex digits): equal hashes, bit-identical end states");
     solveCmd->footer("Without a 'duration' key the lesson stops after its first collision.\n"
                      "Example:\n  impulse solve lessons/7.2-spinning-boxes.toml");
 
