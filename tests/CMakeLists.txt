@@ -53,8 +53,9 @@ if(TARGET impulse_reference)
 endif()
 
 # The stability suite (CTest label `stability`): each extreme with its stated promise, checked
-# against closed forms, and the measured figures printed as "FIGURE | ..." lines.
-add_executable(stability_tests main.cpp test_determinism.cpp test_non_finite.cpp)
+# against closed forms, and the measured figures printed as "FIGURE | ..." lines
+# (scripts/stability-table.sh turns them into the README's table).
+add_executable(stability_tests main.cpp test_stability.cpp test_determinism.cpp test_non_finite.cpp)
 target_link_libraries(stability_tests PRIVATE impulse_lesson doctest::doctest)
 target_compile_definitions(stability_tests PRIVATE
   IMPULSE_EXE="$<TARGET_FILE:impulse>"
