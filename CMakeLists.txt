@@ -13,6 +13,16 @@ add_compile_options(-Wall -Wextra)
 # Same input, same bits: no fused multiply-add contraction or fast-math reassociation.
 add_compile_options(-ffp-contract=off)
 
+# The lesson-loader fuzzer (tests/fuzz, clang's libFuzzer; scripts/fuzz.sh). Everything in a fuzz
+# build is instrumented for coverage and checked by ASan and UBSan, so the fuzzer steers by the
+# solver's branches too and any memory or undefined-behaviour error is a finding.
+option(IMPULSE_FUZZ "Build the lesson-loader fuzzer fuzz_lesson (needs clang)" OFF)
+if(IMPULSE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g
+    -D_GLIBCXX_ASSERTIONS)  # libstdc++ checks too: an empty optional read, an index out of range
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
@@ -36,18 +46,17 @@ add_library(impulse_physics STATIC
   src/physics/resting_contact.cpp
   src/physics/finite_state.cpp
   src/physics/state_hash.cpp
-  src/physics/finite_state.cpp
-  src/physics/state_hash.cpp
   src/physics/world.cpp)
 target_include_directories(impulse_physics PUBLIC src)
 target_link_libraries(impulse_physics PUBLIC Eigen3::Eigen)
 
 # lesson: lesson files (TOML) to a physics scene, with errors that name file, line and key.
-add_library(impulse_lesson STATIC
-  src/lesson/lesson_error.cpp
-  src/lesson/suggest.cpp
-  src/lesson/lesson_loader.cpp
-  src/lesson/bundled_lessons.cpp)
+set(IMPULSE_LESSON_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/lesson/lesson_error.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/lesson/suggest.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/lesson/lesson_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/lesson/bundled_lessons.cpp)
+add_library(impulse_lesson STATIC ${IMPULSE_LESSON_SOURCES})
 target_link_libraries(impulse_lesson PUBLIC impulse_physics tomlplusplus::tomlplusplus)
 target_compile_definitions(impulse_lesson PRIVATE
   IMPULSE_SOURCE_LESSONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lessons")
@@ -131,6 +140,9 @@ endif()
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(IMPULSE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Benchmarks print their figures; they are not tests (these machines are too noisy to time).
