@@ -54,6 +54,7 @@ target_link_libraries(impulse_physics PUBLIC Eigen3::Eigen)
 set(IMPULSE_LESSON_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/lesson/lesson_error.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/lesson/suggest.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/lesson/toml_prescan.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/lesson/lesson_loader.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/lesson/bundled_lessons.cpp)
 add_library(impulse_lesson STATIC ${IMPULSE_LESSON_SOURCES})

@@ -16,7 +16,8 @@ doctest_discover_tests(physics_tests)
 add_executable(lesson_tests
   main.cpp
   test_lessons.cpp
-  test_explain.cpp)
+  test_explain.cpp
+  test_hostile_input.cpp)
 target_link_libraries(lesson_tests PRIVATE impulse_explain doctest::doctest)
 target_compile_definitions(lesson_tests PRIVATE IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
 doctest_discover_tests(lesson_tests)

@@ -720,3 +720,146 @@ TEST_CASE("cli: an unknown subcommand exits 2 and the message names it") {
         CHECK(contains(r.err, word));
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Hostile input (issue 6): numbers at the edge of double precision, text that is not UTF-8,
+// deep nesting, huge files, garbage. Each a located error with exit code 1, or a correct answer;
+// never a crash. The two fuzz-* files are inputs the lesson fuzzer (tests/fuzz) found.
+
+TEST_CASE("cli: hostile lesson: 1e308, 1e-308 and the smallest denormal are range errors, not overflows") {
+    checkBadLesson({"number-huge-mass.toml", 8, 8, "mass = 1e308", "body[1].mass",
+                    {"between 1e-15 and 1e+15 kg", "found 1e+308", "left ball"}});
+    checkBadLesson({"number-tiny-radius.toml", 7, 10, "radius = 1e-308", "body[1].radius",
+                    {"between 1e-09 and 1e+09 m", "found 1e-308"}});
+    // 4.9e-324 reads as 2^-1074 = 4.94066e-324 (six digits as messages print them).
+    checkBadLesson({"number-denormal-mass.toml", 8, 8, "mass = 4.9e-324", "body[1].mass", {"found 4.94066e-324"}});
+}
+
+TEST_CASE("cli: hostile lesson: a denormal speed never reaches the other ball in representable time") {
+    // The gap of 1 m at 4.9e-324 m/s closes after 2e323 s, more than the largest double (1.8e308).
+    checkBadLesson({"number-denormal-speed.toml", 0, 0, "", "", {"nothing ever collides"}});
+}
+
+TEST_CASE("cli: hostile lesson: 64-bit integers at and past the limit") {
+    // 9223372036854775807 = 2^63 - 1 has no exact double: it is read as the nearest, 2^63 =
+    // 9.22337e+18 (once it was a garbage 6.9e-310 from an empty optional).
+    checkBadLesson({"integer-max-mass.toml", 8, 8, "mass = 9223372036854775807", "body[1].mass", {"found 9.22337e+18"}});
+    // 2^63 is no TOML integer: a syntax error on that line (toml++ points past the digits).
+    checkBadLesson({"integer-overflow-mass.toml", 8, 27, "mass = 9223372036854775808", "",
+                    {"TOML syntax", "not representable in 64 bits"}});
+}
+
+TEST_CASE("cli: hostile lesson: a name that is not UTF-8, and binary garbage") {
+    // toml++ points at the character before the bad bytes: the space after "ball" (column 13).
+    checkBadLesson({"name-not-utf8.toml", 5, 13, "name = \"ball ", "", {"TOML syntax", "utf-8"}});
+    const RunResult r = runImpulse({"solve", "binary-garbage.toml"}, inDir(kBadDir));
+    CAPTURE(r.err);
+    CHECK_FALSE(r.signalled);
+    CHECK(r.code == 1);
+    CHECK(r.out.empty());
+    CHECK(r.err.rfind("binary-garbage.toml:1:", 0) == 0);
+    CHECK(contains(r.err, "TOML syntax"));
+    CHECK(countOf(r.err, "\n") == 1);
+}
+
+TEST_CASE("cli: hostile lesson: characters toml++ 3.3 cannot classify are rejected before it parses") {
+    // Found by the fuzzer: toml++ 3.3 reaches __builtin_unreachable (undefined behaviour) when it
+    // asks whether U+FEEF, or U+00D4 after a bare value, is whitespace (toml_prescan.hpp).
+    checkBadLesson({"fuzz-unicode-whitespace.toml", 1, 1, "", "", {"TOML syntax", "U+FEEF", "outside quotes"}});
+    checkBadLesson({"fuzz-unicode-after-value.toml", 1, 10, "o=2", "", {"TOML syntax", "U+00D4", "in a value"}});
+}
+
+TEST_CASE("cli: hostile lesson: nesting: 300 arrays deep, a 101-part key, a 150-part table header") {
+    // toml++ stops nested values at 256: the 257th '[' is column 5 + 256.
+    checkBadLesson({"deep-array.toml", 3, 261, "x = [[[", "", {"TOML syntax", "256"}});
+    // Dotted keys have no such limit in toml++, which recurses once per part (200,000 parts
+    // overflowed the stack): the loader stops at 100. The 100th '.' of a.a.a... is column 200;
+    // of [t.t.t..., column 201.
+    checkBadLesson({"deep-key.toml", 3, 200, "a.a.a.a", "", {"TOML syntax", "more than 100 levels"}});
+    checkBadLesson({"deep-table.toml", 3, 201, "[t.t.t", "", {"TOML syntax", "more than 100 levels"}});
+}
+
+TEST_CASE("cli: hostile lesson: a flight that overflows double precision is an error naming the body") {
+    // The ball leaves the wall at -1e9 m/s; after 1e300 s it would be at -1e309 m, beyond the
+    // largest double: the solver's guard stops there (world.hpp) instead of printing -inf.
+    checkBadLesson({"duration-overflow.toml", 7, 1, "[[body]]", "body[1]", {"\"bullet\"", "position", "-inf", "overflowed"}});
+}
+
+namespace {
+// A folder of its own under the system's temporary folder, removed at the end of the test.
+struct TempDir {
+    fs::path path = fs::temp_directory_path() / ("impulse-hostile-" + std::to_string(getpid()));
+    TempDir() { fs::create_directories(path); }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+    std::string write(const std::string& name, const std::string& text) const {
+        std::ofstream(path / name, std::ios::binary) << text;
+        return (path / name).string();
+    }
+};
+
+// 7.1 (two balls, radius 1, touching at 30 degrees) with the title and ball 1's velocity given.
+std::string twoBalls(const std::string& title, const std::string& velocity1, const std::string& extra = "") {
+    return "title = \"" + title + "\"\nrestitution = 0.5\n" + extra +
+           "[[body]]\nname = \"ball 1\"\nshape = \"circle\"\nradius = 1.0\nmass = 1.0\nposition = [0.0, 0.0]\n"
+           "velocity = " + velocity1 + "\n"
+           "[[body]]\nname = \"ball 2\"\nshape = \"circle\"\nradius = 1.0\nmass = 1.0\n"
+           "position = [1.7320508075688772, 1.0]\n";
+}
+
+// `impulse solve FILE` fails cleanly: exit code 1, no signal, and a message that starts with
+// `prefix` and contains `word`.
+void checkRejected(const std::string& file, const std::string& prefix, const std::string& word) {
+    const RunResult r = runImpulse({"solve", file});
+    CAPTURE(r.err.substr(0, 300));
+    CHECK_FALSE(r.signalled);
+    CHECK(r.code == 1);
+    CHECK(r.err.rfind(prefix, 0) == 0);
+    CHECK(contains(r.err, word));
+}
+}  // namespace
+
+TEST_CASE("cli: hostile lesson: a 1 MB title is printed whole, with the right answer") {
+    TempDir dir;
+    const std::string title(1 << 20, 'x');
+    const RunResult r = runImpulse({"solve", dir.write("long-title.toml", twoBalls(title, "[10.0, 0.0]")), "--json"});
+    CHECK(r.code == 0);
+    nlohmann::json doc;
+    REQUIRE_NOTHROW(doc = nlohmann::json::parse(r.out));
+    CHECK(doc["title"].get<std::string>() == title);
+    // The sheet's v1' = (4.375, -3.248).
+    CHECK(doc["collisions"][0]["after"][0]["velocity"][0].get<double>() == doctest::Approx(4.375).epsilon(1e-12));
+}
+
+TEST_CASE("cli: hostile lesson: an array of a million numbers is a length error at the array") {
+    TempDir dir;
+    std::string numbers = "[";
+    for (int i = 0; i < 1000000; ++i) numbers += i ? ", 1.0" : "1.0";
+    numbers += "]";
+    const std::string file = dir.write("huge-array.toml", twoBalls("huge", numbers));
+    // Line 9 ("velocity = [...") column 12, counted from twoBalls().
+    checkRejected(file, file + ":9:12: error: body[1].velocity: expected 2 numbers", "found 1000000");
+}
+
+TEST_CASE("cli: hostile lesson: a key and a table header 200,000 parts deep are errors, not a stack overflow") {
+    TempDir dir;
+    std::string key = "a";
+    for (int i = 1; i < 200000; ++i) key += ".a";
+    for (const std::string& text : {"title = \"t\"\n" + key + " = 1\n", "title = \"t\"\n[" + key + "]\n"}) {
+        const std::string file = dir.write("deep.toml", text);
+        checkRejected(file, file + ":2:", "more than 100 levels");
+    }
+}
+
+TEST_CASE("cli: hostile lesson: -0.0 gives the same answer as 0.0") {
+    // Zero's sign bit must change nothing a student sees: the same JSON, number for number.
+    TempDir dir;
+    const RunResult plus = runImpulse({"solve", dir.write("plus.toml", twoBalls("zeros", "[10.0, 0.0]", "gravity = [0.0, 0.0]\n")), "--json"});
+    const RunResult minus =
+        runImpulse({"solve", dir.write("minus.toml", twoBalls("zeros", "[10.0, -0.0]", "gravity = [-0.0, -0.0]\n")), "--json"});
+    REQUIRE(plus.code == 0);
+    REQUIRE(minus.code == 0);
+    CHECK(minus.out == plus.out);
+}

@@ -10,6 +10,7 @@
 #include "lesson.hpp"
 #include "physics/collide.hpp"
 #include "suggest.hpp"
+#include "toml_prescan.hpp"
 
 namespace impulse {
 
@@ -118,7 +119,11 @@ public:
 
     double numberAt(const toml::node& n, const std::string& key, const std::string& unit) const {
         if (!n.is_number()) fail(&n, key, "expected a number" + unit + ", found " + typeName(n));
-        const double x = *n.value<double>();
+        // Not n.value<double>(): toml++ leaves it empty for an integer no double holds exactly
+        // (beyond 2^53, e.g. 9223372036854775807), and reading that empty optional gave a
+        // garbage number (6.9e-310 kg). An integer is read as the nearest double instead, as a
+        // number literal is.
+        const double x = n.is_integer() ? static_cast<double>(n.as_integer()->get()) : n.as_floating_point()->get();
         if (!std::isfinite(x)) fail(&n, key, "must be a finite number, found " + show(x));
         return x;
     }
@@ -286,6 +291,7 @@ LessonRender readRender(const std::string& file, const toml::table& t) {
 Lesson parseLesson(const std::string& text, const std::string& path) {
     if (text.find_first_not_of(" \t\r\n") == std::string::npos)
         throw LessonError(path, {}, "", "the lesson file is empty (it needs at least a title and two [[body]] tables)");
+    if (auto p = prescanToml(text)) throw LessonError(path, p->at, "", p->message);
     toml::table root;
     try {
         root = toml::parse(text, path);
