@@ -165,6 +165,9 @@ TEST_CASE("stability: replay: a state saved between events round-trips bit-exact
     const SimulationResult fromMemory = simulate(atCut, rest);
     CHECK(sameBits(fromFile.keyframes.back().bodies, fromMemory.keyframes.back().bodies));  // (3)
     CHECK(sameBits(fromFile.keyframes.back().bodies, again.keyframes.back().bodies));
+    const bool bitIdentical = sameBits(atCut, stateAt(whole, cut)) && sameBits(restored, atCut) &&
+                              sameBits(fromFile.keyframes.back().bodies, fromMemory.keyframes.back().bodies) &&
+                              sameBits(fromFile.keyframes.back().bodies, again.keyframes.back().bodies);
 
     // (4): the same impacts at the same instants, and the same end.
     REQUIRE(fromFile.collisions.size() + 1 == whole.collisions.size());
@@ -180,5 +183,6 @@ TEST_CASE("stability: replay: a state saved between events round-trips bit-exact
     CHECK((a.velocity - b.velocity).norm() <= 1e-12);
     worst = std::max({worst, (a.position - b.position).norm(), (a.velocity - b.velocity).norm()});
     figure("replay from a state saved between events (%.17g)", "save/load and resume bit-identical; across the cut 1e-12",
-           "bit-identical; across the cut " + impulse_tests::sci(worst), "");
+           std::string(bitIdentical ? "bit-identical" : "NOT bit-identical") + "; across the cut " + impulse_tests::sci(worst),
+           "");
 }

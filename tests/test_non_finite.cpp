@@ -3,6 +3,7 @@
 // body, the instant and the quantity the guard must name, derived by hand.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -30,7 +31,8 @@ struct Expected {
     std::string quantity;
 };
 
-void checkStopped(const SimulationResult& r, const Expected& x) {
+// Checks the stop, and returns the solver's own description of it for the README's table.
+std::string checkStopped(const SimulationResult& r, const Expected& x) {
     REQUIRE(r.stop == StopReason::NonFinite);
     REQUIRE(r.nonFinite);
     CHECK(r.nonFinite->body == x.body);
@@ -41,7 +43,10 @@ void checkStopped(const SimulationResult& r, const Expected& x) {
     CHECK(r.problem.find(x.quantity) != std::string::npos);
     CHECK(r.problem.find("body " + std::to_string(x.body)) != std::string::npos);
     checkAllFinite(r);
+    return r.problem;
 }
+
+const char* kCriterion = "stops, naming body, time and quantity; nothing non-finite handed out";
 
 Body ball(const Vec2& at, const Vec2& v, double mass = 1.0) { return makeDynamicBody(Circle{0.5}, mass, at, 0, v, 0); }
 
@@ -54,7 +59,7 @@ TEST_CASE("stability: non-finite: a NaN velocity given through the physics API s
     bodies[1].velocity.y() = kNaN;
     WorldSettings ws;
     const SimulationResult r = simulate(bodies, ws);
-    checkStopped(r, {1, 0.0, "velocity"});
+    const std::string first = checkStopped(r, {1, 0.0, "velocity"});
     CHECK(r.keyframes.empty());
     CHECK(r.collisions.empty());
     CHECK(stateAt(r, 0.5).empty());
@@ -66,6 +71,7 @@ TEST_CASE("stability: non-finite: a NaN velocity given through the physics API s
     bodies[1].angularVelocity = 0;
     bodies[2].position.x() = kNaN;
     checkStopped(simulate(bodies, ws), {2, 0.0, "position"});
+    impulse_tests::figure("non-finite: NaN velocity, spin or position given", kCriterion, first);
 }
 
 TEST_CASE("stability: non-finite: overflow from 1e300 speeds and large masses is caught before it is used") {
@@ -73,10 +79,11 @@ TEST_CASE("stability: non-finite: overflow from 1e300 speeds and large masses is
     // (b) m = 1 kg at 1e300 m/s: m v is finite, but m v^2 / 2 = 5e599 is not: "kinetic energy"
     //     (the audit would print inf and call the collision conserved or not on nonsense).
     WorldSettings ws;
-    checkStopped(simulate({ball(Vec2(0, 0), Vec2(1e300, 0), 1e10), ball(Vec2(1, 0), Vec2::Zero())}, ws),
-                 {0, 0.0, "momentum"});
-    checkStopped(simulate({ball(Vec2(0, 0), Vec2::Zero()), ball(Vec2(1, 0), Vec2(-1e300, 0), 1.0)}, ws),
-                 {1, 0.0, "kinetic energy"});
+    const std::string a = checkStopped(
+        simulate({ball(Vec2(0, 0), Vec2(1e300, 0), 1e10), ball(Vec2(1, 0), Vec2::Zero())}, ws), {0, 0.0, "momentum"});
+    const std::string b = checkStopped(
+        simulate({ball(Vec2(0, 0), Vec2::Zero()), ball(Vec2(1, 0), Vec2(-1e300, 0), 1.0)}, ws), {1, 0.0, "kinetic energy"});
+    impulse_tests::figure("non-finite: 1e300 m/s with 1e10 kg and with 1 kg", kCriterion, a + "; " + b);
 }
 
 TEST_CASE("stability: non-finite: a position that overflows in flight stops the run at that instant") {
@@ -86,7 +93,8 @@ TEST_CASE("stability: non-finite: a position that overflows in flight stops the 
     WorldSettings ws;
     ws.duration = 1e160;
     const SimulationResult r = simulate({ball(Vec2(0, 0), Vec2::Zero()), ball(Vec2(1, 0), Vec2(1e150, 0))}, ws);
-    checkStopped(r, {1, 1e160, "position"});
+    impulse_tests::figure("non-finite: overflow in flight (1e150 m/s for 1e160 s)", kCriterion,
+                          checkStopped(r, {1, 1e160, "position"}));
     REQUIRE(!r.keyframes.empty());
     CHECK(r.keyframes.back().time == 0.0);
     CHECK(r.endTime == 0.0);
@@ -95,9 +103,12 @@ TEST_CASE("stability: non-finite: a position that overflows in flight stops the 
 TEST_CASE("stability: non-finite: degenerate mass properties (zero mass, a box of zero size) are named") {
     // 1 / 0 kg = inf inverse mass; a 0 x 0 box has inertia m (0 + 0) / 12 = 0 and inverse inf.
     WorldSettings ws;
-    checkStopped(simulate({ball(Vec2(0, 0), Vec2(1, 0), 0.0), ball(Vec2(1, 0), Vec2::Zero())}, ws), {0, 0.0, "inverse mass"});
-    checkStopped(simulate({ball(Vec2(0, 0), Vec2(1, 0)), makeDynamicBody(Box{0, 0}, 1, Vec2(3, 0), 0, Vec2::Zero(), 0)}, ws),
-                 {1, 0.0, "inverse moment of inertia"});
+    const std::string a = checkStopped(
+        simulate({ball(Vec2(0, 0), Vec2(1, 0), 0.0), ball(Vec2(1, 0), Vec2::Zero())}, ws), {0, 0.0, "inverse mass"});
+    const std::string b =
+        checkStopped(simulate({ball(Vec2(0, 0), Vec2(1, 0)), makeDynamicBody(Box{0, 0}, 1, Vec2(3, 0), 0, Vec2::Zero(), 0)}, ws),
+                     {1, 0.0, "inverse moment of inertia"});
+    impulse_tests::figure("non-finite: zero mass, a 0 x 0 box", kCriterion, a + "; " + b);
 }
 
 TEST_CASE("stability: non-finite: a lesson whose flight overflows is an error naming the body, not an answer") {
@@ -109,11 +120,12 @@ TEST_CASE("stability: non-finite: a lesson whose flight overflows is an error na
         "velocity = [1e9, 0.0]\n"
         "[[body]]\nname = \"wall\"\nshape = \"box\"\nstatic = true\nsize = [0.1, 1.0]\nposition = [0.0, 0.0]\n";
     const Lesson lesson = parseLesson(text, "overflow.toml");
+    std::string what;
     try {
         (void)solveLesson(lesson);
         FAIL("an overflowing lesson was solved");
     } catch (const LessonError& e) {
-        const std::string what = e.what();
+        what = e.what();
         CAPTURE(what);
         CHECK(e.key() == "body[1]");
         CHECK(e.where().line == 4);  // the first [[body]] header
@@ -121,7 +133,7 @@ TEST_CASE("stability: non-finite: a lesson whose flight overflows is an error na
         CHECK(what.find("position") != std::string::npos);
         CHECK(what.find("inf") != std::string::npos);
     }
-    impulse_tests::figure("non-finite values (NaN given, 1e300 m/s x 1e10 kg, overflow in flight, zero mass)",
-                          "stop with body, time and quantity; nothing non-finite handed out", "all 8 cases named and stopped",
-                          "NaN/inf trips an assert at creation; setters check nothing: a NaN spin spreads in two steps");
+    impulse_tests::figure("non-finite: a lesson at 1e9 m/s for 1e300 s", "an error naming the body, never an answer",
+                          what.substr(std::min(what.find("the position"), what.size())),
+                          "NaN/inf in a definition trips an assert; setters check nothing: a NaN spin spreads in two steps");
 }

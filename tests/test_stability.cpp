@@ -103,8 +103,6 @@ TEST_CASE("stability: mass ratios 1e6:1 and 1:1e6: velocities, impulse and time 
                 }
     figure("mass ratio 1e6:1 and 1:1e6 (two balls; e = 0, 0.5, 1)", "velocities, impulse = closed form to 1e-9 relative",
            "max relative error " + sci(worst), "");
-    figure("heavy box resting on a light one", "stepped mode: see issue 5/lead", "-",
-           "a 1000:1 box stack fails within 0.2 s at 60 Hz");
 }
 
 // ============================================================================ speeds
@@ -451,7 +449,7 @@ TEST_CASE("stability: corner on corner (tip to tip): a face normal, the closed-f
            "j error " + sci(std::abs(c.impulse + std::sqrt(2.0) / 5)), "");
 }
 
-TEST_CASE("stability: a box landing exactly flat gets a two-point contact and no spurious spin (|w| r <= 1e-12 v)") {
+TEST_CASE("stability: a box landing exactly flat gets a two-point contact and no spurious spin (abs(w) r <= 1e-12 v)") {
     // A 1 x 0.5 box, 2 kg, dropped flat (angle 0, and 90 degrees turned so it lands on a long
     // side, whose cos(pi/2) = 6e-17 leaves a tilt far below the tolerance) from 1.2 m at various
     // x: both bottom corners land together, the two impulses are equal by symmetry and their
@@ -476,8 +474,8 @@ TEST_CASE("stability: a box landing exactly flat gets a two-point contact and no
             worst = std::max(worst, spin / v1);
             CHECK(c.audit.conserved);
         }
-    figure("box landing exactly flat (angle 0 and 90 deg, 3 positions)", "two-point contact; |w| r <= 1e-12 v",
-           "|w| r / v <= " + sci(worst), "rests 0.0197 m high (two 0.01 m skins, less slop)");
+    figure("box landing exactly flat (angle 0 and 90 deg, 3 positions)", "two-point contact; abs(w) r <= 1e-12 v",
+           "abs(w) r / v <= " + sci(worst), "rests 0.0197 m high (two 0.01 m skins, less slop)");
 }
 
 TEST_CASE("stability: grazing contacts (normal approach 1e-12 of the speed): no NaN, no impulse, velocities bit-unchanged") {
@@ -487,6 +485,7 @@ TEST_CASE("stability: grazing contacts (normal approach 1e-12 of the speed): no 
     // a thousandth of the touching tolerance, so no later contact appears either.
     // (1) a ball sliding along a static box's top face; (2) two balls passing side by side.
     std::vector<std::vector<Body>> scenes;
+    size_t impulses = 0;
     scenes.push_back({makeDynamicBody(Circle{0.5}, 1, Vec2(-5, 0.5), 0, Vec2(1, -1e-12), 0),
                       makeStaticBody(Box{20, 2}, Vec2(0, -1), 0)});
     scenes.push_back({makeDynamicBody(Circle{0.5}, 1, Vec2(0, 0), 0, Vec2(1e-12, 1), 0),
@@ -498,6 +497,7 @@ TEST_CASE("stability: grazing contacts (normal approach 1e-12 of the speed): no 
         const SimulationResult r = simulate(scenes[s], ws);
         CHECK(allFinite(r));
         CHECK(r.collisions.empty());
+        impulses += r.collisions.size();
         CHECK(r.stop == StopReason::Duration);
         for (size_t i = 0; i < scenes[s].size(); ++i) {
             CHECK(r.keyframes.back().bodies[i].velocity == scenes[s][i].velocity);
@@ -516,7 +516,7 @@ TEST_CASE("stability: grazing contacts (normal approach 1e-12 of the speed): no 
     CHECK(jErr <= 1e-9);
     CHECK(r.collisions[0].after[0].velocity.x() == 1.0);
     figure("grazing contact (normal approach 1e-12 of the speed)", "no NaN, no impulse, velocities unchanged to the bit",
-           "0 impulses; at 1e-6 approach j error " + sci(jErr) + " relative", "");
+           std::to_string(impulses) + " impulses; at 1e-6 approach j error " + sci(jErr) + " relative", "");
 }
 
 TEST_CASE("stability: bodies starting in overlap are rejected, naming the pair and the depth") {
@@ -534,6 +534,7 @@ TEST_CASE("stability: bodies starting in overlap are rejected, naming the pair a
          "[[body]]\nname = \"floor\"\nshape = \"box\"\nstatic = true\nsize = [4.0, 2.0]\nposition = [0.0, -1.0]\n",
          "\"ball\" and \"floor\"", "overlap by 0.2 m"},
     };
+    int named = 0;
     for (const Case& k : cases) {
         CAPTURE(k.pair);
         try {
@@ -543,11 +544,15 @@ TEST_CASE("stability: bodies starting in overlap are rejected, naming the pair a
             CAPTURE(e.what());
             CHECK(e.key() == "body[2].position");
             CHECK(e.where().line > 0);
-            CHECK(std::string(e.what()).find(k.pair) != std::string::npos);
-            CHECK(std::string(e.what()).find(k.depth) != std::string::npos);
+            const bool both = std::string(e.what()).find(k.pair) != std::string::npos;
+            const bool depth = std::string(e.what()).find(k.depth) != std::string::npos;
+            CHECK(both);
+            CHECK(depth);
+            named += both && depth;
         }
     }
-    figure("bodies starting in overlap", "rejected; the message names both bodies and the depth", "2 of 2 rejected, depth exact", "");
+    figure("bodies starting in overlap (circle-circle 0.5 m, circle-box 0.2 m)", "rejected; the message names both bodies and the depth",
+           std::to_string(named) + " of 2 rejected naming both and the depth", "");
 }
 
 TEST_CASE("stability: Newton's cradle of touching balls: the model's sequential impacts leave only the last ball moving") {
@@ -557,6 +562,7 @@ TEST_CASE("stability: Newton's cradle of touching balls: the model's sequential 
     // t = 0, in order (0,1), (1,2), ..., and only the last ball leaves, at v: what a real cradle
     // does (a simultaneous-impulse model instead spreads the momentum over the row). Exact in
     // floating point: each swap moves the same double.
+    double worst = 0;
     for (const int N : {5, 20}) {
         CAPTURE(N);
         std::vector<Body> balls;
@@ -571,9 +577,13 @@ TEST_CASE("stability: Newton's cradle of touching balls: the model's sequential 
             CHECK(r.collisions[k].body2 == k + 1);
         }
         const auto& end = r.keyframes.back().bodies;
-        for (int i = 0; i < N - 1; ++i) CHECK(end[i].velocity.norm() <= 1e-15);
+        for (int i = 0; i < N - 1; ++i) {
+            CHECK(end[i].velocity.norm() <= 1e-15);
+            worst = std::max(worst, end[i].velocity.norm());
+        }
         CHECK_NEAR(end[N - 1].velocity.x(), 2.0, 1e-15);
+        worst = std::max(worst, std::abs(end[N - 1].velocity.x() - 2.0));
     }
-    figure("Newton's cradle, 5 and 20 touching balls (e = 1)", "sequential impacts: N - 1 impacts, last ball leaves at v",
-           "exact (1e-15)", "with 1 mm gaps at 240 Hz: the last leaves at 2 m/s (README)");
+    figure("Newton's cradle, 5 and 20 touching balls (e = 1)", "sequential impacts: N - 1 impacts, last ball leaves at v (1e-15)",
+           "largest velocity error " + sci(worst) + " m/s", "with 1 mm gaps at 240 Hz: the last leaves at 2 m/s (README)");
 }
