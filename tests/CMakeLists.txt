@@ -1,5 +1,15 @@
 include(doctest)
 
+# A ';' in a test case's name makes doctest_discover_tests register two CTest tests that each
+# select no test case, and so pass without running anything: refuse it at configure time.
+file(GLOB _impulse_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
+foreach(_file ${_impulse_test_sources})
+  file(STRINGS ${_file} _split REGEX "TEST_CASE\\(\"[^\"]*;")
+  if(_split)
+    message(FATAL_ERROR "${_file}: a TEST_CASE name contains ';', which CTest splits into tests that run nothing")
+  endif()
+endforeach()
+
 add_executable(physics_tests
   main.cpp
   test_seed_exercises.cpp

@@ -130,7 +130,7 @@ bool sameBits(const std::vector<Body>& a, const std::vector<Body>& b) { return s
 
 }  // namespace
 
-TEST_CASE("stability: replay: a state saved between events round-trips bit-exactly and resumes bit-identically; across the cut it agrees to 1e-12") {
+TEST_CASE("stability: replay: a state saved between events round-trips bit-exactly and resumes bit-identically, and across the cut agrees to 1e-12") {
     // The dropped ball of lessons/ball-dropped-on-floor.toml (h0 = 2 m, e = 0.5, 4 s): impacts at
     // t1 = sqrt(2 h0 / g) = 0.6386 s and t1 (1 + 2 e) = 1.2771 s, so t = 0.9 s lies between two
     // events, in free flight. Promises, each checked:

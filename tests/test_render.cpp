@@ -439,7 +439,7 @@ TEST_CASE("the command line writes floor((to - from) fps) + 1 frames of --size")
     }
 }
 
-TEST_CASE("bodies are drawn at their exact positions in their theme colours; far pixels are background") {
+TEST_CASE("bodies are drawn at their exact positions in their theme colours, and far pixels are background") {
     const Lesson lesson = loadLesson(lessonPath("head-on-elastic.toml"));
     REQUIRE(lesson.bodies.size() == 2);
     REQUIRE_FALSE(lesson.bodies[0].isStatic);

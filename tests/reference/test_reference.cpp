@@ -370,7 +370,7 @@ TEST_CASE("a projectile landing: impulse lands at the closed-form instant, Box2D
     CHECK(std::abs(box2d.lastStepStart() - tLand) <= 2.0 / hz);
 }
 
-TEST_CASE("Box2D clamps motion to 2 m per step; impulse keeps the speed") {
+TEST_CASE("Box2D clamps motion to 2 m per step, and impulse keeps the speed") {
     // A 200 m/s ball, nothing near: at 60 Hz Box2D moves it at most b2_maxTranslation = 2 m per
     // step by scaling the velocity itself, so it keeps 120 m/s (FACTS.md). impulse's ballistic
     // motion has no clamp: its speed stays 200 m/s until something is hit.
