@@ -86,6 +86,18 @@ TEST_CASE("stability: non-finite: overflow from 1e300 speeds and large masses is
     impulse_tests::figure("non-finite: 1e300 m/s with 1e10 kg and with 1 kg", kCriterion, a + "; " + b);
 }
 
+TEST_CASE("stability: non-finite: an audit sum that overflows drops the collision record and stops the run") {
+    // Two 2 kg balls meeting head on at 1e154 m/s each: each body's m v^2 / 2 = 1e308 J is
+    // finite, the impulse -(1 + e) 2e154 / (1/2 + 1/2) = -4e154 N s too, but the audit's
+    // energy of the pair, 2e308 J, is beyond DBL_MAX (1.8e308): the record is not handed out.
+    WorldSettings ws;
+    const SimulationResult r =
+        simulate({ball(Vec2(0, 0), Vec2(1e154, 0), 2.0), ball(Vec2(1, 0), Vec2(-1e154, 0), 2.0)}, ws);
+    impulse_tests::figure("non-finite: the pair's energy overflows in the audit (2 x 1e308 J)", kCriterion,
+                          checkStopped(r, {0, 0.0, "kinetic energy of the colliding pair"}));
+    CHECK(r.collisions.empty());
+}
+
 TEST_CASE("stability: non-finite: a position that overflows in flight stops the run at that instant") {
     // Ball 1 leaves ball 0 at 1e150 m/s (v^2 / 2 = 5e299 J: finite) for 1e160 s: x = 1 + 1e310
     // overflows to inf at the end of the flight, t = 1e160 s. The run keeps what was finite (the
