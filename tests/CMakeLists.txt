@@ -1,5 +1,15 @@
 include(doctest)
 
+# A ';' in a test case's name makes doctest_discover_tests register two CTest tests that each
+# select no test case, and so pass without running anything: refuse it at configure time.
+file(GLOB _impulse_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
+foreach(_file ${_impulse_test_sources})
+  file(STRINGS ${_file} _split REGEX "TEST_CASE\\(\"[^\"]*;")
+  if(_split)
+    message(FATAL_ERROR "${_file}: a TEST_CASE name contains ';', which CTest splits into tests that run nothing")
+  endif()
+endforeach()
+
 add_executable(physics_tests
   main.cpp
   test_seed_exercises.cpp
@@ -21,7 +31,8 @@ add_executable(lesson_tests
   test_explain.cpp
   test_authoring.cpp
   test_lessons_readme.cpp
-  test_sheet.cpp)
+  test_sheet.cpp
+  test_hostile_input.cpp)
 target_link_libraries(lesson_tests PRIVATE impulse_explain doctest::doctest)
 target_compile_definitions(lesson_tests PRIVATE IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
 doctest_discover_tests(lesson_tests)
@@ -56,3 +67,14 @@ if(TARGET impulse_reference)
   add_dependencies(reference_tests impulse)
   doctest_discover_tests(reference_tests PROPERTIES LABELS reference)
 endif()
+
+# The stability suite (CTest label `stability`): each extreme with its stated promise, checked
+# against closed forms, and the measured figures printed as "FIGURE | ..." lines
+# (scripts/stability-table.sh turns them into the README's table).
+add_executable(stability_tests main.cpp test_stability.cpp test_determinism.cpp test_non_finite.cpp)
+target_link_libraries(stability_tests PRIVATE impulse_lesson doctest::doctest)
+target_compile_definitions(stability_tests PRIVATE
+  IMPULSE_EXE="$<TARGET_FILE:impulse>"
+  IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
+add_dependencies(stability_tests impulse)
+doctest_discover_tests(stability_tests PROPERTIES LABELS stability)

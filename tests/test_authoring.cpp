@@ -286,7 +286,7 @@ angular_velocity = 5.0
     CHECK(c.after[1].angularVelocity == doctest::Approx(5.0).epsilon(1e-12));
 }
 
-TEST_CASE("authoring: 'contact' puts a ball or a flat box on a face; errors name the inline key") {
+TEST_CASE("authoring: 'contact' puts a ball or a flat box on a face: errors name the inline key") {
     const std::string floor = R"(title = "t"
 [[body]]
 name = "floor"

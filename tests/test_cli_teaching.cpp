@@ -168,7 +168,7 @@ TEST_CASE("run --csv: every body at every instant, the impact's exact time, cons
     }
 }
 
-TEST_CASE("run --csv FILE --plot FILE.png writes both; the plot is a 1280x720 PNG") {
+TEST_CASE("run --csv FILE --plot FILE.png writes both: the plot is a 1280x720 PNG") {
     Scratch s("run");
     const RunResult r = impulse({"run", "head-on-elastic", "--csv", s / "m.csv", "--plot", s / "e.png"});
     CAPTURE(r.err);
@@ -367,7 +367,7 @@ TEST_CASE("step --quiz: the seed's answers are right, then the worked solution f
     CHECK(has(spins.out, "Score: 6 of 6 components right"));
 }
 
-TEST_CASE("step --quiz: a wrong component is named with how far off it is; --tolerance widens what counts") {
+TEST_CASE("step --quiz: a wrong component is named with how far off it is: --tolerance widens what counts") {
     const RunResult r = impulse({"step", "7.1", "--quiz"}, "4 -3.2476\n5.625 3.5\n");
     CAPTURE(r.out);
     CHECK(r.code == 0);
@@ -381,7 +381,7 @@ TEST_CASE("step --quiz: a wrong component is named with how far off it is; --tol
     CHECK(has(wide.out, "within 10% of the answer"));
 }
 
-TEST_CASE("step --quiz: unreadable answers are asked again; the end of input ends the quiz, not the solution") {
+TEST_CASE("step --quiz: unreadable answers are asked again: the end of input ends the quiz, not the solution") {
     const RunResult r = impulse({"step", "7.1", "--quiz"}, "four\n4.375\n4.375 -3.2476\n");
     CAPTURE(r.out);
     CHECK(r.code == 0);

@@ -44,7 +44,7 @@ TEST_CASE("a head-on collision of equal balls uses the pair's combined e under e
     }
 }
 
-TEST_CASE("two bodies without their own e collide with the world's; one with its own combines with it") {
+TEST_CASE("two bodies without their own e collide with the world's: one with its own combines with it") {
     // Three equal balls in a row, 1 m gaps, the first at 2 m/s: ball 1 (no own e) hits ball 2
     // (no own e) with e = 0.3, then ball 2 hits ball 3 (own e = 0.5) with 0.3 x 0.5 = 0.15.
     const std::vector<Body> bodies = {makeDynamicBody(Circle{0.5}, 1.0, Vec2(-2.0, 0), 0, Vec2(2, 0), 0),

@@ -43,7 +43,7 @@ TEST_CASE("the sheet prints the collision record it is given, in both formats") 
     }
 }
 
-TEST_CASE("sheet text is escaped for each format; math is left alone") {
+TEST_CASE("sheet text is escaped for each format: math is left alone") {
     SheetDocument doc;
     doc.title = "50% of a_b & c #1";
     doc.paragraph(line().t("speed ").m("v_{1+} = 4 \\times 2").t(" [m/s] *not* emphasis"));
@@ -75,7 +75,7 @@ TEST_CASE("before_impact rows take the velocities the collision record took in")
     CHECK_THROWS_AS(sampleMotion(r, TimeSeriesSettings{1, 0, 60}), std::invalid_argument);
 }
 
-TEST_CASE("quiz answers come from the first collision record; static bodies are not asked about") {
+TEST_CASE("quiz answers come from the first collision record: static bodies are not asked about") {
     const Lesson lesson = loadLesson(kDir + "/ball-on-wall.toml");
     SimulationResult r = solveLesson(lesson);
     CollisionRecord& c = r.collisions[0];

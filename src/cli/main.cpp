@@ -4,6 +4,7 @@
 #include <csignal>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -17,6 +18,7 @@
 #include "lesson/solver_choice.hpp"
 #include "lesson/suggest.hpp"
 #include "bench_command.hpp"
+#include "physics/state_hash.hpp"
 #include "compare_command.hpp"
 #include "new_command.hpp"
 #include "render_command.hpp"
@@ -38,6 +40,7 @@ struct Options {
     std::string lesson;
     std::vector<std::string> lessons;
     bool json = false;
+    bool stateHash = false;
     bool interactive = false;
     SolverFlags solver;
 };
@@ -51,6 +54,15 @@ Lesson loadWithFlags(const std::string& arg, const Options& o, const std::string
 int solve(const Options& o, const std::string& argv0) {
     const Lesson lesson = loadWithFlags(o.lesson, o, argv0);
     const LessonSolution solution = solveLessonWith(lesson);
+    if (o.stateHash) {
+        // 16 hex digits, for the determinism tests (tests/test_stability.cpp) and for anyone
+        // checking that two machines or builds agree to the last bit.
+        char hex[17];
+        std::snprintf(hex, sizeof hex, "%016llx",
+                      static_cast<unsigned long long>(stateHash(solution.result.keyframes.back().bodies)));
+        std::cout << hex << "\n";
+        return 0;
+    }
     if (o.json) {
         nlohmann::ordered_json j = jsonReport(lesson, solution.result);
         j["solver"] = solverJson(solution);
@@ -142,6 +154,9 @@ int main(int argc, char** argv) {
                        "+impulse*normal; negative when approaching), before/after velocities, the per-point trace "
                        "and the conservation audit");
     addSolverFlags(solveCmd, o.solver);
+    solveCmd->add_flag("--state-hash", o.stateHash,
+                       "Print only a 64-bit FNV-1a hash of the bits of every body's final position, angle, "
+                       "velocity and spin (16 hex digits): equal hashes, bit-identical end states");
     solveCmd->footer("Without a 'duration' key the lesson stops after its first collision.\n"
                      "The exact event-driven solver runs unless the lesson's [solver] table or --mode says otherwise,\n"
                      "or (mode auto) the scene has more than 50 moving bodies or contacts the exact solver cannot\n"

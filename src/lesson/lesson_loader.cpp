@@ -15,6 +15,7 @@
 #include "physics/collide.hpp"
 #include "placement.hpp"
 #include "suggest.hpp"
+#include "toml_prescan.hpp"
 
 namespace impulse {
 
@@ -237,7 +238,11 @@ public:
 
     double numberAt(const toml::node& n, const std::string& key, const std::string& unit) const {
         if (!n.is_number()) fail(&n, key, "expected a number" + unit + ", found " + typeName(n));
-        const double x = *n.value<double>();
+        // Not n.value<double>(): toml++ leaves it empty for an integer no double holds exactly
+        // (beyond 2^53, e.g. 9223372036854775807), and reading that empty optional gave a
+        // garbage number (6.9e-310 kg). An integer is read as the nearest double instead, as a
+        // number literal is.
+        const double x = n.is_integer() ? static_cast<double>(n.as_integer()->get()) : n.as_floating_point()->get();
         if (!std::isfinite(x)) fail(&n, key, "must be a finite number, found " + show(x));
         return x;
     }
@@ -640,6 +645,7 @@ std::map<std::string, Template> readTemplates(const TableReader& top, const toml
 Lesson parseLesson(const std::string& text, const std::string& path) {
     if (text.find_first_not_of(" \t\r\n") == std::string::npos)
         throw LessonError(path, {}, "", "the lesson file is empty (it needs at least a title and two [[body]] tables)");
+    if (auto p = prescanToml(text)) throw LessonError(path, p->at, "", p->message);
     toml::table root;
     try {
         root = toml::parse(text, path);
@@ -783,6 +789,17 @@ SimulationResult solveLessonExact(const Lesson& lesson) {
 }
 
 void requireExactSolution(const Lesson& lesson, const SimulationResult& result) {
+    if (const auto& bad = result.nonFinite) {
+        // The loader's ranges keep a lesson's own numbers finite; this is what is left: a
+        // combination of them that overflows double precision (or a solver bug). Never printed
+        // as an answer.
+        std::ostringstream msg;
+        msg << "the solver stopped: the " << bad->quantity << " of body \"" << lesson.names.at(bad->body) << "\" became "
+            << bad->value << " at t = " << bad->time
+            << " s (double precision overflowed); no answer is printed rather than a wrong one";
+        throw LessonError(lesson.path, lesson.bodyLocations.at(bad->body),
+                          "body[" + std::to_string(bad->body + 1) + "]", msg.str());
+    }
     if (result.stop == StopReason::Stalled || result.stop == StopReason::TooManyEvents) {
         std::string msg = "the event-driven solver cannot continue: " + result.problem;
         if (result.problemBodies[0] >= 0)

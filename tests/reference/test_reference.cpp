@@ -352,7 +352,7 @@ TEST_CASE("impulse compare prints both engines' answers side by side") {
     CHECK(out.find("ball 2 vy after (m/s)           3.24760    3.24760") != std::string::npos);
 }
 
-TEST_CASE("per-body restitution: Box2D gets each body's own e; compare warns when the rule is not Box2D's max") {
+TEST_CASE("per-body restitution: Box2D gets each body's own e: compare warns when the rule is not Box2D's max") {
     // mixed-materials.toml: ball 0.9, floor 0.3, rule min (impulse: e = 0.3). Box2D mixes by
     // max: e = 0.9, so the ball leaves at about 0.9 sqrt(2 g h) with h = 1 m (a step late, in float).
     const Lesson lesson = loadLesson(kDir + "/mixed-materials.toml");
@@ -387,7 +387,7 @@ TEST_CASE("a projectile landing: impulse lands at the closed-form instant, Box2D
     CHECK(std::abs(box2d.lastStepStart() - tLand) <= 2.0 / hz);
 }
 
-TEST_CASE("Box2D clamps motion to 2 m per step; impulse keeps the speed") {
+TEST_CASE("Box2D clamps motion to 2 m per step, and impulse keeps the speed") {
     // A 200 m/s ball, nothing near: at 60 Hz Box2D moves it at most b2_maxTranslation = 2 m per
     // step by scaling the velocity itself, so it keeps 120 m/s (FACTS.md). impulse's ballistic
     // motion has no clamp: its speed stays 200 m/s until something is hit.
