@@ -71,8 +71,9 @@ endif()
 # The stability suite (CTest label `stability`): each extreme with its stated promise, checked
 # against closed forms, and the measured figures printed as "FIGURE | ..." lines
 # (scripts/stability-table.sh turns them into the README's table).
-add_executable(stability_tests main.cpp test_stability.cpp test_determinism.cpp test_non_finite.cpp)
-target_link_libraries(stability_tests PRIVATE impulse_lesson doctest::doctest)
+add_executable(stability_tests main.cpp test_stability.cpp test_determinism.cpp test_non_finite.cpp
+  test_stability_stepped.cpp)
+target_link_libraries(stability_tests PRIVATE impulse_lesson impulse_scenes doctest::doctest)
 target_compile_definitions(stability_tests PRIVATE
   IMPULSE_EXE="$<TARGET_FILE:impulse>"
   IMPULSE_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")

@@ -35,7 +35,7 @@ const std::map<std::string, std::string> kStoredHashes = {
     {"7.1-oblique-balls.toml", "24962e054a058910"},
     {"7.2-spinning-boxes.toml", "a7066046a7778ab6"},
     {"ball-dropped-on-floor.toml", "c928d7453be6a459"},
-    {"ball-hits-a-stack.toml", "c0e73edd1d9b9b1b"},
+    {"ball-hits-a-stack.toml", "7f9c8324f00d3cd1"},
     {"ball-on-wall.toml", "45493b2103d1bff6"},
     {"billiard-break.toml", "37621816ec14d3e8"},
     {"box-dropped-on-corner.toml", "90eb99eb79a05cb1"},

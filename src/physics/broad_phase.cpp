@@ -1,7 +1,8 @@
 #include "broad_phase.hpp"
 
 #include <algorithm>
-#include <numeric>
+#include <cmath>
+#include <cstdint>
 
 namespace impulse {
 
@@ -20,45 +21,56 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
         return;  // already in (i, j) order
     }
 
-    // Sweep along the axis of largest spread of the centres: fewest false overlaps.
-    Vec2 mean = Vec2::Zero(), meanSq = Vec2::Zero();
-    for (const Aabb& b : boxes) {
-        const Vec2 c = 0.5 * (b.lo + b.hi);
-        mean += c;
-        meanSq += c.cwiseProduct(c);
+    // The cell is as large as the largest moving body's box, so a moving body covers at most
+    // 2 x 2 cells. Bodies much larger than that (walls, floors) are "large": tested against
+    // every other body directly, which costs n per large body instead of filling many cells.
+    double cell = 0;
+    Vec2 origin = Vec2::Constant(INFINITY);
+    for (int i = 0; i < n; ++i) {
+        origin = origin.cwiseMin(boxes[i].lo);
+        if (!isStatic[i]) cell = std::max(cell, (boxes[i].hi - boxes[i].lo).maxCoeff());
     }
-    const Vec2 variance = meanSq / n - (mean / n).cwiseProduct(mean / n);
-    const int axis = variance.y() > variance.x() ? 1 : 0;
-
-    auto before = [&](int a, int b) {
-        const double la = boxes[a].lo[axis], lb = boxes[b].lo[axis];
-        return la < lb || (la == lb && a < b);
-    };
-    if (axis != axis_ || int(order_.size()) != n) {
-        order_.resize(n);
-        std::iota(order_.begin(), order_.end(), 0);
-        std::sort(order_.begin(), order_.end(), before);
-        axis_ = axis;
-    } else {
-        for (int k = 1; k < n; ++k) {  // insertion sort: nearly sorted since the last step
-            const int moving = order_[k];
-            int j = k - 1;
-            for (; j >= 0 && before(moving, order_[j]); --j) order_[j + 1] = order_[j];
-            order_[j + 1] = moving;
+    if (!(cell > 0)) cell = 1;
+    large_.clear();
+    entries_.clear();
+    auto cellOf = [&](double x, double o) { return std::int64_t(std::floor((x - o) / cell)); };
+    for (int i = 0; i < n; ++i) {
+        const std::int64_t x0 = cellOf(boxes[i].lo.x(), origin.x()), x1 = cellOf(boxes[i].hi.x(), origin.x());
+        const std::int64_t y0 = cellOf(boxes[i].lo.y(), origin.y()), y1 = cellOf(boxes[i].hi.y(), origin.y());
+        if ((x1 - x0 + 1) * (y1 - y0 + 1) > 16) {
+            large_.push_back(i);
+            continue;
         }
+        for (std::int64_t x = x0; x <= x1; ++x)
+            for (std::int64_t y = y0; y <= y1; ++y) entries_.push_back({x, y, i});
     }
-    // Sweep: every box whose interval began before this one's lower edge and has not ended.
-    open_.clear();
-    for (int i : order_) {
-        const double lo = boxes[i].lo[axis];
-        size_t kept = 0;
-        for (int j : open_) {
-            if (boxes[j].hi[axis] < lo) continue;  // closed: drop it from the open list
-            open_[kept++] = j;
-            consider(i, j);
+    std::sort(entries_.begin(), entries_.end());
+    // Pairs within each cell. A pair sharing several cells is reported only in the cell that
+    // holds the corner (max of the two lower x, max of the two lower y) of their overlap.
+    for (size_t begin = 0; begin < entries_.size();) {
+        size_t end = begin + 1;
+        while (end < entries_.size() && entries_[end].x == entries_[begin].x && entries_[end].y == entries_[begin].y)
+            ++end;
+        for (size_t a = begin; a < end; ++a)
+            for (size_t b = a + 1; b < end; ++b) {
+                const int i = entries_[a].body, j = entries_[b].body;
+                if ((isStatic[i] && isStatic[j]) || !boxes[i].overlaps(boxes[j])) continue;
+                const double cx = std::max(boxes[i].lo.x(), boxes[j].lo.x());
+                const double cy = std::max(boxes[i].lo.y(), boxes[j].lo.y());
+                if (cellOf(cx, origin.x()) != entries_[begin].x || cellOf(cy, origin.y()) != entries_[begin].y) continue;
+                pairs.emplace_back(std::min(i, j), std::max(i, j));
+            }
+        begin = end;
+    }
+    for (size_t k = 0; k < large_.size(); ++k) {
+        const int L = large_[k];
+        for (int i = 0; i < n; ++i) {
+            if (i == L) continue;
+            // Two large bodies: once, from the one listed first among the large.
+            const auto other = std::find(large_.begin(), large_.end(), i);
+            if (other != large_.end() && other - large_.begin() < long(k)) continue;
+            consider(L, i);
         }
-        open_.resize(kept);
-        open_.push_back(i);
     }
     std::sort(pairs.begin(), pairs.end());
 }

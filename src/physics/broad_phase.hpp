@@ -1,6 +1,7 @@
 // Broad phase: which pairs of bodies could touch within the coming step.
 #pragma once
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -17,13 +18,13 @@ struct Aabb {
 };
 
 // Pairs (i < j) whose boxes overlap, sorted by (i, j) so that the result never depends on the
-// order the sweep met them in. Pairs of two static bodies are left out (`isStatic[i]`).
+// order they were found in. Pairs of two static bodies are left out (`isStatic[i]`).
 //
-// Sort and sweep (Baraff 1992): sort the boxes by their lower edge along the axis on which the
-// centres spread most, then sweep, keeping the boxes whose interval is still open. Cost
-// O(n log n + k) for k overlapping intervals; from one step to the next the order barely
-// changes, so it is kept and repaired by insertion sort, O(n) when nearly sorted (the result is
-// the same as a full sort: ties are broken by index, so the order is unique). Below
+// A uniform grid: cells as large as the largest moving body's box, each body listed in the cells
+// its box covers (at most 2 x 2 for a moving body), the list sorted by cell, and the pairs taken
+// within each cell: O(n log n) for bodies of similar size, however they are spread (sort and
+// sweep along one axis costs O(n sqrt n) for bodies spread over a square, measured). Bodies
+// covering more than 16 cells (walls, floors) are tested against every body directly. Below
 // `allPairsBelow` bodies every pair is tested directly (faster than sorting for a handful).
 class BroadPhase {
 public:
@@ -31,9 +32,13 @@ public:
                    std::vector<std::pair<int, int>>& pairs);
 
 private:
-    std::vector<int> order_;  // body indices by lower edge along axis_
-    int axis_ = -1;
-    std::vector<int> open_;
+    struct Entry {
+        std::int64_t x, y;  // cell
+        int body;
+        bool operator<(const Entry& o) const { return x < o.x || (x == o.x && (y < o.y || (y == o.y && body < o.body))); }
+    };
+    std::vector<Entry> entries_;  // kept between calls: no allocation once grown
+    std::vector<int> large_;
 };
 
 // The same without keeping the order between calls.

@@ -44,6 +44,57 @@ double effectiveMass(const SolverBody& A, const SolverBody& B, const ContactPoin
     return k > 0 ? 1 / k : 0;
 }
 
+// The block solve of a two-point contact's normal rows (Box2D 2.4's block solver, with the soft
+// step's scaling): x = lambda - massScale K^-1 (vn + bias) - impulseScale lambda, taken when both
+// points are in the same regime (both speculative, or both overlapping), K is well conditioned,
+// and both impulses come out pushing (x >= 0); otherwise false, and the points are solved one by
+// one. Updates the velocities in place.
+bool solveBlock(ContactConstraint& c, const SolverBody& A, const SolverBody& B, const ContactSolveSettings& s,
+                bool useBias, double& vAx, double& vAy, double& wA, double& vBx, double& vBy, double& wB,
+                double dCentres) {
+    const double nx = c.normal.x(), ny = c.normal.y();
+    const double mA = A.invMass, iA = s.rotation ? A.invI : 0.0;
+    const double mB = B.invMass, iB = s.rotation ? B.invI : 0.0;
+    ContactPointConstraint& p1 = c.points[0];
+    ContactPointConstraint& p2 = c.points[1];
+    double sep[2], bias[2];
+    bool speculative[2];
+    for (int k = 0; k < 2; ++k) {
+        const ContactPointConstraint& cp = c.points[k];
+        const double shiftA = (A.cosDq - 1) * cp.rdA + A.sinDq * cp.rnA;
+        const double shiftB = (B.cosDq - 1) * cp.rdB + B.sinDq * cp.rnB;
+        sep[k] = cp.baseSeparation + dCentres + shiftB - shiftA;
+        speculative[k] = sep[k] > 0;
+        bias[k] = speculative[k] ? sep[k] * s.invH
+                  : useBias ? std::max(c.softness.biasRate * std::min(0.0, sep[k] + s.linearSlop), -s.pushoutSpeed)
+                            : 0.0;
+    }
+    if (speculative[0] != speculative[1]) return false;
+    const bool soft = !speculative[0] && useBias;
+    const double massScale = soft ? c.softness.massScale : 1.0, impulseScale = soft ? c.softness.impulseScale : 0.0;
+    const double k11 = mA + mB + iA * p1.rnA * p1.rnA + iB * p1.rnB * p1.rnB;
+    const double k22 = mA + mB + iA * p2.rnA * p2.rnA + iB * p2.rnB * p2.rnB;
+    const double k12 = mA + mB + iA * p1.rnA * p2.rnA + iB * p1.rnB * p2.rnB;
+    const double det = k11 * k22 - k12 * k12;
+    if (!(k11 * k11 < 1000 * det)) return false;  // the two rows are nearly one: solve them one by one
+    const double vn1 = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * p1.rnB - wA * p1.rnA;
+    const double vn2 = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * p2.rnB - wA * p2.rnA;
+    const double b1 = vn1 + bias[0], b2 = vn2 + bias[1];
+    // K^-1 b for the 2x2 system.
+    const double d1 = (k22 * b1 - k12 * b2) / det, d2 = (k11 * b2 - k12 * b1) / det;
+    const double x1 = p1.normalImpulse - massScale * d1 - impulseScale * p1.normalImpulse;
+    const double x2 = p2.normalImpulse - massScale * d2 - impulseScale * p2.normalImpulse;
+    if (!(x1 >= 0 && x2 >= 0)) return false;
+    const double j1 = x1 - p1.normalImpulse, j2 = x2 - p2.normalImpulse;
+    p1.normalImpulse = x1, p2.normalImpulse = x2;
+    p1.maxNormalImpulse = std::max(p1.maxNormalImpulse, j1);
+    p2.maxNormalImpulse = std::max(p2.maxNormalImpulse, j2);
+    const double P = j1 + j2;
+    vAx -= mA * P * nx, vAy -= mA * P * ny, wA -= iA * (j1 * p1.rnA + j2 * p2.rnA);
+    vBx += mB * P * nx, vBy += mB * P * ny, wB += iB * (j1 * p1.rnB + j2 * p2.rnB);
+    return true;
+}
+
 }  // namespace
 
 void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector<SolverBody>& bodies,
@@ -99,8 +150,15 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
         // Displacement of the centres since the start of the step, along n.
         const double dCentres = (B.dp.x() - A.dp.x()) * nx + (B.dp.y() - A.dp.y()) * ny;
         bool pushed = false;
-        for (int i = 0; i < c.pointCount; ++i) {
-            ContactPointConstraint& cp = c.points[i];
+        // Two points pushing in the same regime are solved together (block solve): the 2x2
+        // effective-mass matrix K gives both impulses from one velocity state, so neither point
+        // is solved with the other's impulse already in. A fixed order would lean a box resting
+        // flat, which then spins or slides.
+        if (c.pointCount == 2 && solveBlock(c, A, B, s, useBias, vAx, vAy, wA, vBx, vBy, wB, dCentres)) {
+            pushed = true;
+        } else
+        for (int k = 0; k < c.pointCount; ++k) {
+            ContactPointConstraint& cp = c.points[s.reverse ? c.pointCount - 1 - k : k];
             // Separation now: the start-of-step separation plus how far the two material points
             // moved apart along n since: the centres' displacement plus the turn of the arms,
             // (R(q) r - r) . n = (cos q - 1)(r . n) + sin q (r x n).
@@ -131,8 +189,8 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
         if (s.friction && c.friction != 0) {
             // Coulomb friction, clamped to the cone mu lambda of each point's normal impulse.
             const double tx = ny, ty = -nx;
-            for (int i = 0; i < c.pointCount; ++i) {
-                ContactPointConstraint& cp = c.points[i];
+            for (int k = 0; k < c.pointCount; ++k) {
+                ContactPointConstraint& cp = c.points[s.reverse ? c.pointCount - 1 - k : k];
                 const double vt = (vBx - vAx) * tx + (vBy - vAy) * ty + wB * cp.rtB - wA * cp.rtA;
                 const double limit = c.friction * cp.normalImpulse;
                 const double newImpulse = std::clamp(cp.tangentImpulse - cp.tangentMass * vt, -limit, limit);

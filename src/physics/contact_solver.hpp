@@ -74,6 +74,10 @@ struct ContactSolveSettings {
     double linearSlop = 0.005;  // m, overlap left alone
     bool friction = false;
     bool rotation = true;       // spin terms (off for frictionless circles: the arm lies along n)
+    // Solve a two-point contact's points last-first. Alternated from pass to pass, so that
+    // neither point is always solved with the other's impulse already in: a fixed order leans a
+    // box resting on a face, which then slides or spins.
+    bool reverse = false;
 };
 
 // Effective masses and saved normal velocities; impulses are kept (warm start) or zeroed.

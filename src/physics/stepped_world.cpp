@@ -4,6 +4,7 @@
 #include <queue>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "collide.hpp"
 #include "collision_response.hpp"
@@ -40,6 +41,11 @@ std::optional<Continuous> continuousFromName(const std::string& name) {
 
 SteppedWorld::SteppedWorld(std::vector<Body> bodies, const WorldSettings& world, const SteppedSettings& settings)
     : bodies_(std::move(bodies)), settings_(settings) {
+    // A step must be a positive, finite time, split into at least one sub-step.
+    if (!(settings_.rate > 0) || !std::isfinite(settings_.rate))
+        throw std::invalid_argument("the step rate must be a positive, finite number of steps per second");
+    if (settings_.substeps < 1 || settings_.iterations < 1)
+        throw std::invalid_argument("sub-steps and iterations must be at least 1");
     models_ = modelsFor(bodies_, world);
     gravity_ = world.gravity;
     friction_ = world.friction;
@@ -79,9 +85,15 @@ bool SteppedWorld::step() {
         for (SolverBody& b : solver_) b.pushed = false;
         integrateVelocities(hs);
         if (settings_.warmStart) warmStartContacts(contacts_, solver_, models_.rotation);
-        for (int i = 0; i < settings_.iterations; ++i) solveContacts(contacts_, solver_, solve, true);
+        for (int i = 0; i < settings_.iterations; ++i) {
+            solve.reverse = !solve.reverse;
+            solveContacts(contacts_, solver_, solve, true);
+        }
         integratePositions(hs);
-        for (int i = 0; i < settings_.iterations; ++i) solveContacts(contacts_, solver_, solve, false);
+        for (int i = 0; i < settings_.iterations; ++i) {
+            solve.reverse = !solve.reverse;
+            solveContacts(contacts_, solver_, solve, false);
+        }
     }
     applyRestitution(contacts_, solver_, threshold_, models_.rotation);
     return storeBodies();
@@ -184,14 +196,18 @@ void SteppedWorld::updateContacts() {
         // gravity, near pairs moving apart too, which the pushes of others bring back): as
         // impacts they would only be resolved again and again with e = 0. Without gravity the
         // threshold is 0 and every impact stays exact.
-        const double touching = hadContact(a, b) ? slop_ : toiTolerance();
+        // Two circles meet in closed form (meetingTime), to any closeness; other pairs count as
+        // touching within conservative advancement's tolerance.
+        const bool closedForm = isCircle(bodies_[a].shape) && isCircle(bodies_[b].shape) && gravityOn(a) == gravityOn(b);
+        const double band = closedForm ? 0.0 : toiTolerance();
+        const double touching = hadContact(a, b) ? slop_ : band;
         const Vec2 x = m.points[0].point;
         const double approach = (bodies_[a].pointVelocity(x) - bodies_[b].pointVelocity(x)).dot(m.normal);
         const bool settling = m.separation <= 4 * slop_ && approach < threshold_ && (approach > 0 || threshold_ > 0);
         if (settings_.continuous == Continuous::TimeOfImpact && !settling) {
             // A new pair that starts the step touching and closing met right at the end of the
             // last step: an impact at t = 0.
-            const bool atStart = !hadContact(a, b) && std::abs(m.separation) <= toiTolerance() && approach > 0;
+            const bool atStart = !hadContact(a, b) && m.separation <= band && m.separation >= -toiTolerance() && approach > 0;
             if (atStart || m.separation > touching) {
                 approaching.push_back({pair, m, margin, atStart});
                 continue;

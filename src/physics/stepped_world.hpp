@@ -40,7 +40,8 @@ struct SteppedStepStats {
 class SteppedWorld {
 public:
     // Bodies must not overlap deeply at the start (the soft contacts would push them apart,
-    // but that is not the scene the lesson describes: check with findOverlaps).
+    // but that is not the scene the lesson describes: check with findOverlaps). Throws
+    // std::invalid_argument for a rate that is not positive and finite, or no sub-steps.
     SteppedWorld(std::vector<Body> bodies, const WorldSettings& world, const SteppedSettings& settings);
 
     // Advances by one step of 1 / rate seconds. Returns false, leaving the bodies as they were
