@@ -69,7 +69,7 @@ StackOutcome heavyOnLight(double heavy, const SteppedSettings& s) {
 }  // namespace
 
 TEST_CASE("stability: stepped: a heavy box on a light one stands for 10 s at 60 Hz at 10:1, 100:1 and 1000:1") {
-    // Criterion: the heavy box stays on (|x| < 0.05 m, tilt < 0.02 rad) and sinks less than 0.15 m.
+    // Criterion: the heavy box stays on (sideways < 0.05 m, tilt < 0.02 rad) and sinks less than 0.15 m.
     // What it takes: the two points of each face contact are solved together (a 2x2 block solve);
     // solved one after the other they lean the heavy box, which at 1000:1 tips over within 2 s.
     // The sink is the soft contact's: its spring is set per unit of the light box's mass, so the
