@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -409,4 +410,43 @@ TEST_CASE("run, sheet and step --quiz: --help explains them with examples") {
         CHECK(r.code == 0);
         for (const auto& w : words) CHECK_MESSAGE(has(r.out, w), args[0] << " --help lacks '" << w << "'");
     }
+}
+
+TEST_CASE("every bundled lesson validates, solves, renders a still at its impact, and gives a sheet in both formats") {
+    // The LaTeX sheets are compiled too when pdflatex is installed (CI installs it).
+    Scratch s("every-lesson");
+    const std::string latex = pdflatex();
+    std::vector<fs::path> lessons;
+    for (const auto& e : fs::directory_iterator(IMPULSE_LESSONS_DIR))
+        if (e.path().extension() == ".toml") lessons.push_back(e.path());
+    std::sort(lessons.begin(), lessons.end());
+    REQUIRE(lessons.size() >= 12);
+    for (const fs::path& lesson : lessons) {
+        const std::string name = lesson.stem().string();
+        CAPTURE(name);
+        const fs::path dir = s / name;
+        const RunResult v = impulse({"validate", lesson.string()});
+        CAPTURE(v.err);
+        CHECK(v.code == 0);
+        CHECK(impulse({"solve", lesson.string()}).code == 0);
+        const RunResult still = impulse({"render", lesson.string(), "--out", (dir / "still").string(), "--still",
+                                         "impact", "--size", "320x180", "--quiet"});
+        CAPTURE(still.err);
+        CHECK(still.code == 0);
+        CHECK(fs::exists(dir / "still" / "impact1_at.png"));
+        for (const char* format : {"md", "tex"}) {
+            const RunResult sheet = impulse({"sheet", lesson.string(), "--format", format, "--out", dir.string()});
+            CAPTURE(sheet.err);
+            CHECK(sheet.code == 0);
+            CHECK(fs::file_size(dir / (name + "." + format)) > 500);
+        }
+        if (latex.empty()) continue;
+        impulse_tests::RunOptions o;
+        o.cwd = dir.string();
+        o.timeoutSeconds = 60;
+        const RunResult pdf = impulse_tests::runProcess(latex, {"-interaction=nonstopmode", "-halt-on-error", name + ".tex"}, o);
+        CAPTURE(pdf.out.substr(pdf.out.size() > 2000 ? pdf.out.size() - 2000 : 0));
+        CHECK(pdf.code == 0);
+    }
+    if (latex.empty()) MESSAGE("pdflatex is not installed: the LaTeX sheets were written but not compiled");
 }
