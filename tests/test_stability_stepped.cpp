@@ -44,6 +44,20 @@ std::vector<Body> seedScaled(double scale, const Vec2& offset, double gapTime) {
     return b;
 }
 
+// A 1 kg ball of radius 0.1 m whose lowest point is `drop` above a static floor (top at y = 0).
+std::vector<Body> ballOverFloor(double drop) {
+    return {makeStaticBody(Box{10, 1}, Vec2(0, -0.5), 0),
+            makeDynamicBody(Circle{0.1}, 1.0, Vec2(0, 0.1 + drop), 0, Vec2::Zero(), 0)};
+}
+
+// Gravity kG and restitution e.
+WorldSettings falling(double e) {
+    WorldSettings w;
+    w.gravity = kG;
+    w.restitution = e;
+    return w;
+}
+
 std::vector<Body> runSteps(std::vector<Body> bodies, const WorldSettings& w, const SteppedSettings& s, long steps) {
     SteppedWorld world(std::move(bodies), w, s);
     for (long k = 0; k < steps; ++k) REQUIRE(world.step());
@@ -150,14 +164,9 @@ TEST_CASE("stability: stepped: a box spinning at up to 1,000 rad/s hits a wall: 
 }
 
 TEST_CASE("stability: stepped: e = 1 ball on the floor, 1,000 bounces: energy kept to 1e-9 and never gained") {
-    std::vector<Body> b = {makeStaticBody(Box{10, 1}, Vec2(0, -0.5), 0),
-                           makeDynamicBody(Circle{0.1}, 1.0, Vec2(0, 1.1), 0, Vec2::Zero(), 0)};
-    WorldSettings w;
-    w.gravity = kG;
-    w.restitution = 1;
     SteppedSettings s;
-    s.restitutionThreshold = 0;
-    SteppedWorld world(b, w, s);
+    s.restitutionThreshold = 0;  // every impact bounces
+    SteppedWorld world(ballOverFloor(1), falling(1), s);
     const double e0 = totalEnergy(world.bodies(), kG);
     double highest = -INFINITY, lowest = INFINITY;
     int bounces = 0;
@@ -179,12 +188,7 @@ TEST_CASE("stability: stepped: e = 0 rests on the first impact, 0 < e < 1 bounce
     // 2 |g| / rate (0.33 m/s at 60 Hz: 5.6 mm high) are taken as e = 0, so it settles in finite time.
     for (double e : {0.0, 0.5}) {
         const double h0 = 1;
-        std::vector<Body> b = {makeStaticBody(Box{10, 1}, Vec2(0, -0.5), 0),
-                               makeDynamicBody(Circle{0.1}, 1.0, Vec2(0, 0.1 + h0), 0, Vec2::Zero(), 0)};
-        WorldSettings w;
-        w.gravity = kG;
-        w.restitution = e;
-        SteppedWorld world(b, w, SteppedSettings{});
+        SteppedWorld world(ballOverFloor(h0), falling(e), SteppedSettings{});
         std::vector<double> apexes;
         double lastVy = 0, worst = 0, stillSince = -1, maxLateSpeed = 0;
         int impacts = 0;
@@ -251,14 +255,9 @@ TEST_CASE("stability: stepped: steps of 1e-6 s to 0.1 s keep 7.1's answer, 1e6 s
     }
     CHECK(worst < 1e-9);
     // A million steps of an e = 1 ball bouncing on the floor at 60 Hz: 4.6 hours of motion.
-    std::vector<Body> b = {makeStaticBody(Box{10, 1}, Vec2(0, -0.5), 0),
-                           makeDynamicBody(Circle{0.1}, 1.0, Vec2(0, 1.1), 0, Vec2::Zero(), 0)};
-    WorldSettings w;
-    w.gravity = kG;
-    w.restitution = 1;
     SteppedSettings s;
-    s.restitutionThreshold = 0;
-    SteppedWorld world(b, w, s);
+    s.restitutionThreshold = 0;  // every impact bounces
+    SteppedWorld world(ballOverFloor(1), falling(1), s);
     const double e0 = totalEnergy(world.bodies(), kG);
     bool finite = true;
     for (long k = 0; k < 1000000 && finite; ++k) finite = world.step();
@@ -268,11 +267,11 @@ TEST_CASE("stability: stepped: steps of 1e-6 s to 0.1 s keep 7.1's answer, 1e6 s
     for (double bad : {0.0, -60.0, double(NAN), double(INFINITY)}) {
         SteppedSettings s2;
         s2.rate = bad;
-        CHECK_THROWS_AS(SteppedWorld(b, w, s2), std::invalid_argument);
+        CHECK_THROWS_AS(SteppedWorld(ballOverFloor(1), falling(1), s2), std::invalid_argument);
     }
     SteppedSettings noSubsteps;
     noSubsteps.substeps = 0;
-    CHECK_THROWS_AS(SteppedWorld(b, w, noSubsteps), std::invalid_argument);
+    CHECK_THROWS_AS(SteppedWorld(ballOverFloor(1), falling(1), noSubsteps), std::invalid_argument);
     figure("steps of 1e-6 s to 0.1 s; 1e6 steps (stepped)", "7.1 to 1e-9 at every step; finite, energy drift < 1e-8; dt <= 0, NaN refused",
            "7.1 error " + sci(worst) + " m/s; after 1e6 steps drift " + sci(drift));
 }
