@@ -227,3 +227,36 @@ TEST_CASE("stepped: the same scene gives the same bits") {
         CHECK(std::memcmp(a[i].velocity.data(), b[i].velocity.data(), sizeof(double) * 2) == 0);
     }
 }
+
+TEST_CASE("stepped: a ball knocked to 100 m/s within a step does not pass through a wall beyond it") {
+    // B at 100 m/s hits C at rest 1 ms into the step; C then meets the wall 0.1 m further on in
+    // the same step. The wall was no broad-phase candidate of C's (C was at rest), so the search
+    // after an impact must look beyond the candidates. e = 1: C comes back, energy is kept.
+    Scene scene;
+    scene.bodies.push_back(makeDynamicBody(Circle{0.5}, 1.0, Vec2(-1.1, 0), 0, Vec2(100, 0), 0));
+    scene.bodies.push_back(makeDynamicBody(Circle{0.5}, 1.0, Vec2(0, 0), 0, Vec2::Zero(), 0));
+    scene.bodies.push_back(makeStaticBody(Box{0.05, 4}, Vec2(0.625, 0), 0));
+    scene.world.restitution = 1;
+    SteppedWorld world(scene.bodies, scene.world, SteppedSettings{});
+    for (int k = 0; k < 3; ++k) {
+        REQUIRE(world.step());
+        CHECK(world.bodies()[1].position.x() < 0.6 - 0.5 + 1e-9);  // C never crosses the wall's face
+        CHECK(world.bodies()[0].position.x() < world.bodies()[1].position.x());
+    }
+    double e = 0;
+    for (const Body& b : world.bodies()) e += kineticEnergy(b, false);
+    CHECK_NEAR(e, 0.5 * 100 * 100, 1e-9 * 5000);
+}
+
+TEST_CASE("stepped: each body's own restitution combines by the lesson's rule, as in the exact solver") {
+    // Equal masses, 5 m/s into one at rest, both with their own e = 0 in a world of e = 1:
+    // v' = (1 -+ e) u / 2 = 2.5 m/s each.
+    Scene scene;
+    scene.bodies.push_back(makeDynamicBody(Circle{0.5}, 1.0, Vec2(-1, 0), 0, Vec2(5, 0), 0));
+    scene.bodies.push_back(makeDynamicBody(Circle{0.5}, 1.0, Vec2(0.5, 0), 0, Vec2::Zero(), 0));
+    scene.world.restitution = 1;
+    scene.world.bodyRestitution = {0.0, 0.0};
+    const std::vector<Body> end = run(scene, SteppedSettings{}, 30);
+    CHECK_NEAR(end[0].velocity.x(), 2.5, 1e-12);
+    CHECK_NEAR(end[1].velocity.x(), 2.5, 1e-12);
+}

@@ -194,8 +194,9 @@ public:
 
     // Every unknown key is a problem of its own; all are recorded.
     void rejectUnknownKeys(const std::vector<std::string>& known, const std::string& what) const {
-        for (auto&& [k, v] : table_) {
-            const std::string key(k.str());
+        for (auto&& entry : table_) {  // not a structured binding: clang 14 cannot capture one
+            const std::string key(entry.first.str());
+            const toml::node& v = entry.second;
             if (isOneOf(key, known)) continue;
             diags_.attempt([&] {
                 std::string msg = "unknown key '" + key + "' in " + what;
@@ -626,8 +627,9 @@ std::map<std::string, Template> readTemplates(const TableReader& top, const toml
         d.attempt([&] { top.fail(node, "template", "expected [template.NAME] tables, found " + typeName(*node)); });
         return out;
     }
-    for (auto&& [k, v] : *all) {
-        const std::string name(k.str());
+    for (auto&& entry : *all) {  // not a structured binding: clang 14 cannot capture one
+        const std::string name(entry.first.str());
+        const toml::node& v = entry.second;
         const toml::table* t = v.as_table();
         if (!t) {
             d.attempt([&] {
@@ -700,7 +702,9 @@ Lesson parseLesson(const std::string& text, const std::string& path) {
             lesson.durationAt = where(*top.node("duration"));
         }
     });
-    for (const auto& [key, what] : {std::pair<std::string, std::string>{"render", "[render]"}, {"solver", "[solver]"}}) {
+    for (const auto& table : {std::pair<std::string, std::string>{"render", "[render]"}, {"solver", "[solver]"}}) {
+        const std::string& key = table.first;  // not a structured binding: clang 14 cannot capture one
+        const std::string& what = table.second;
         const toml::node* n = root.get(key);
         if (!n) continue;
         const toml::table* t = n->as_table();

@@ -33,11 +33,16 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
     if (!(cell > 0)) cell = 1;
     large_.clear();
     entries_.clear();
-    auto cellOf = [&](double x, double o) { return std::int64_t(std::floor((x - o) / cell)); };
+    // Cells are counted from the lower corner of all boxes; a coordinate beyond 2^62 cells from
+    // it (a box 1e9 m wide over 1e-9 m bodies) is clamped, which only makes that body "large".
+    auto cellOf = [&](double x, double o) {
+        return std::int64_t(std::clamp(std::floor((x - o) / cell), -4.6e18, 4.6e18));
+    };
     for (int i = 0; i < n; ++i) {
         const std::int64_t x0 = cellOf(boxes[i].lo.x(), origin.x()), x1 = cellOf(boxes[i].hi.x(), origin.x());
         const std::int64_t y0 = cellOf(boxes[i].lo.y(), origin.y()), y1 = cellOf(boxes[i].hi.y(), origin.y());
-        if ((x1 - x0 + 1) * (y1 - y0 + 1) > 16) {
+        // Counted in double: a body a billion cells wide must not overflow the count.
+        if (double(x1 - x0 + 1) * double(y1 - y0 + 1) > 16) {
             large_.push_back(i);
             continue;
         }

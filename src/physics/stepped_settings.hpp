@@ -48,7 +48,8 @@ struct SteppedSettings {
     double contactHertz = 60;
     double dampingRatio = 10;
     double pushoutSpeed = 3;  // m/s
-    // Overlap tolerated before position correction acts, m (unset: 0.5% of the largest body).
+    // Overlap tolerated before position correction acts, m (unset: 1% of the smallest moving
+    // body's bounding radius).
     std::optional<double> linearSlop;
     // Impacts slower than this along the normal do not bounce, m/s (unset: twice the speed
     // gravity adds in one step, 2 |g| / rate, which no step can resolve as a bounce; 0 without

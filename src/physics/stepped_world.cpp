@@ -48,8 +48,8 @@ SteppedWorld::SteppedWorld(std::vector<Body> bodies, const WorldSettings& world,
         throw std::invalid_argument("sub-steps and iterations must be at least 1");
     models_ = modelsFor(bodies_, world);
     gravity_ = world.gravity;
+    world_ = world;
     friction_ = world.friction;
-    restitution_ = world.restitution;
     h_ = 1.0 / settings_.rate;
     // The slop scales with the smallest moving body: 0.5% of its diameter (Box2D's 5 mm for
     // its 1 m bodies), so millimetre and kilometre scenes behave alike.
@@ -174,7 +174,8 @@ void SteppedWorld::updateContacts() {
     pairHasContact_.assign(pairs_.size(), 0);
     // First the lasting contacts, which mark the moving bodies that have one; then the pairs
     // coming from apart, which are impacts unless they run into a marked body (below).
-    std::vector<char> inContact(bodies_.size(), 0);
+    std::vector<char>& inContact = inContact_;
+    inContact.assign(bodies_.size(), 0);
     struct Approach {
         size_t pair;
         Manifold m;
@@ -253,7 +254,7 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {
     c.b = b;
     c.normal = m.normal;
     c.friction = friction_;
-    c.restitution = restitution_;
+    c.restitution = pairRestitution(world_, a, b);
     for (int i = 0; i < m.pointCount; ++i) {
         if (m.points[i].separation > margin) continue;
         ContactPointConstraint& cp = c.points[c.pointCount++];
@@ -282,14 +283,6 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {
 // path. Contacts that last are left to the soft contact solver.
 void SteppedWorld::resolveImpacts() {
     if (impactEvents_.empty()) return;
-    // Candidate pairs of each body, to find the new meetings of a body an impact redirected.
-    // (Pairs in lasting contact are left to the soft contact solver.)
-    std::vector<std::vector<int>> partners(bodies_.size());
-    for (size_t pair = 0; pair < pairs_.size(); ++pair) {
-        if (pairHasContact_[pair]) continue;
-        const auto [a, b] = pairs_[pair];
-        partners[a].push_back(b), partners[b].push_back(a);
-    }
     std::vector<int> version(bodies_.size(), 0);  // impacts taken so far, per body
     struct Queued {
         ImpactEvent e;
@@ -317,7 +310,7 @@ void SteppedWorld::resolveImpacts() {
         // An impact too slow to bounce visibly at this step rate is taken as perfectly inelastic,
         // so a ball bouncing to rest stops after finitely many bounces.
         const double approach = (A.pointVelocity(m.points[0].point) - B.pointVelocity(m.points[0].point)).dot(m.normal);
-        response.restitution = approach < threshold_ ? 0.0 : restitution_;
+        response.restitution = approach < threshold_ ? 0.0 : pairRestitution(world_, e.a, e.b);
         CollisionRecord record = resolveCollision(A, B, m, response);
         if (record.impulse == 0) continue;  // already separating: no impact
         record.time = time_ + e.t;
@@ -327,20 +320,28 @@ void SteppedWorld::resolveImpacts() {
         setVirtualStart(e.a, A, e.t);
         setVirtualStart(e.b, B, e.t);
         for (int body : {e.a, e.b}) version[body] += bodies_[body].isStatic ? 0 : 1;  // a wall stays put
-        // The two redirected bodies may now meet others (or each other again) later in the step.
+        // The two redirected bodies may now meet others (or each other again) later in the step:
+        // any body, not only the broad phase's candidates, which were found from the velocities
+        // before the impact (a ball knocked to 100 m/s must not pass through a wall). Bodies in
+        // lasting contact are left to the contact solver (their start state must stay as it is).
+        const double dt = h_ - e.t;
         for (int body : {e.a, e.b}) {
-            if (bodies_[body].isStatic) continue;
-            const Body moved = virtualStart(body);
-            const Body atE = advanced(moved, gravityOn(body), e.t);
-            for (int other : partners[body]) {
-                const Body o = virtualStart(other);
-                const Body oAtE = advanced(o, gravityOn(other), e.t);
-                // Bounding circles that cannot meet in the rest of the step need no search.
-                const double dt = h_ - e.t;
-                const double reach = ((atE.velocity - oAtE.velocity).norm() + std::abs(atE.angularVelocity) * radius_[body] +
-                                      std::abs(oAtE.angularVelocity) * radius_[other]) * dt +
-                                     0.5 * (gravityOn(body) - gravityOn(other)).norm() * dt * dt;
-                if ((atE.position - oAtE.position).norm() - radius_[body] - radius_[other] > reach) continue;
+            if (bodies_[body].isStatic || inContact_[body]) continue;
+            const Body atE = advanced(virtualStart(body), gravityOn(body), e.t);
+            for (int other = 0; other < int(bodies_.size()); ++other) {
+                if (other == body || inContact_[other] || (bodies_[other].isStatic && bodies_[body].isStatic)) continue;
+                // Bounding circles that cannot meet in the rest of the step need no search; the
+                // other body's centre at e.t from its solver state, without building the body.
+                const SolverBody& so = solver_[other];
+                const Vec2 g = gravityOn(other);
+                const Vec2 oAt = bodies_[other].position + so.dp + so.v * e.t + 0.5 * g * e.t * e.t;
+                const Vec2 oV = so.v + g * e.t;
+                const double reach = ((atE.velocity - oV).norm() + std::abs(atE.angularVelocity) * radius_[body] +
+                                      std::abs(so.w) * radius_[other]) * dt +
+                                     0.5 * (gravityOn(body) - g).norm() * dt * dt;
+                if ((atE.position - oAt).norm() - radius_[body] - radius_[other] > reach) continue;
+                if (hasContactNow(std::min(body, other), std::max(body, other))) continue;
+                const Body oAtE = advanced(virtualStart(other), g, e.t);
                 const std::optional<double> later =
                     meetingTime(atE, body, oAtE, other, h_ - e.t, toi);
                 if (!later) continue;
@@ -388,6 +389,14 @@ const ContactConstraint* SteppedWorld::previousContact(int a, int b) const {
 
 bool SteppedWorld::hadContact(int a, int b) const { return previousContact(a, b) != nullptr; }
 
+bool SteppedWorld::hasContactNow(int a, int b) const {
+    const auto key = std::make_pair(a, b);
+    const auto it = std::lower_bound(contacts_.begin(), contacts_.end(), key, [](const ContactConstraint& c, const auto& k) {
+        return std::make_pair(c.a, c.b) < k;
+    });
+    return it != contacts_.end() && it->a == a && it->b == b;
+}
+
 // Warm start: a point that persists from the last step (same pair, anchor on body A within a
 // small distance) starts from the impulse it ended with.
 void SteppedWorld::carryImpulses(ContactConstraint& fresh) {
@@ -396,10 +405,12 @@ void SteppedWorld::carryImpulses(ContactConstraint& fresh) {
     if (!old) return;
     if (old->normal.dot(fresh.normal) < 0.95) return;  // the contact turned: start afresh
     const double near = 0.1 * std::min(radius_[fresh.a], radius_[fresh.b]) + 2 * slop_;
+    bool used[2] = {false, false};  // each old point warm-starts one new point at most
     for (int i = 0; i < fresh.pointCount; ++i) {
         ContactPointConstraint& cp = fresh.points[i];
         for (int k = 0; k < old->pointCount; ++k) {
-            if ((old->points[k].localAnchorA - cp.localAnchorA).squaredNorm() > near * near) continue;
+            if (used[k] || (old->points[k].localAnchorA - cp.localAnchorA).squaredNorm() > near * near) continue;
+            used[k] = true;
             cp.normalImpulse = old->points[k].normalImpulse;
             cp.tangentImpulse = old->points[k].tangentImpulse;
             break;

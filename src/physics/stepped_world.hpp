@@ -87,6 +87,7 @@ private:
     };
     void carryImpulses(ContactConstraint& fresh);
     bool hadContact(int a, int b) const;  // the pair had a contact constraint in the last step
+    bool hasContactNow(int a, int b) const;  // the pair has one in this step
     const ContactConstraint* previousContact(int a, int b) const;
     mutable size_t cursor_ = 0;          // previousContact's place in previous_
 
@@ -94,7 +95,8 @@ private:
     SteppedSettings settings_;
     Models models_;
     Vec2 gravity_;
-    double friction_, restitution_;
+    WorldSettings world_;    // gravity, friction, each body's restitution and the rule (pairRestitution)
+    double friction_;
     double h_, slop_, threshold_;
     double time_ = 0;
     std::vector<double> radius_;             // bounding radius of each body
@@ -103,6 +105,7 @@ private:
     BroadPhase broadPhase_;
     std::vector<std::pair<int, int>> pairs_;
     std::vector<char> pairHasContact_;  // per candidate pair: has a soft contact this step
+    std::vector<char> inContact_;       // per body: a moving body with a lasting contact this step
     std::vector<ContactConstraint> contacts_, previous_;
     std::vector<SolverBody> solver_;
     std::vector<ImpactEvent> impactEvents_;
