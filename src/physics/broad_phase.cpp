@@ -10,6 +10,8 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
                            std::vector<std::pair<int, int>>& pairs) {
     pairs.clear();
     const int n = int(boxes.size());
+    bodies_ = n;
+    grid_ = n > allPairsBelow;
     auto consider = [&](int i, int j) {
         if (i > j) std::swap(i, j);
         if ((isStatic[i] && isStatic[j]) || !boxes[i].overlaps(boxes[j])) return;
@@ -31,6 +33,8 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
         if (!isStatic[i]) cell = std::max(cell, (boxes[i].hi - boxes[i].lo).maxCoeff());
     }
     if (!(cell > 0)) cell = 1;
+    cell_ = cell;
+    origin_ = origin;
     large_.clear();
     entries_.clear();
     // Cells are counted from the lower corner of all boxes; a coordinate beyond 2^62 cells from
@@ -78,6 +82,28 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
         }
     }
     std::sort(pairs.begin(), pairs.end());
+}
+
+void BroadPhase::query(const Aabb& box, std::vector<int>& out) const {
+    out.clear();
+    auto everyone = [&] {
+        for (int i = 0; i < bodies_; ++i) out.push_back(i);
+    };
+    if (!grid_) return everyone();
+    auto cellOf = [&](double x, double o) {
+        return std::int64_t(std::clamp(std::floor((x - o) / cell_), -4.6e18, 4.6e18));
+    };
+    const std::int64_t x0 = cellOf(box.lo.x(), origin_.x()), x1 = cellOf(box.hi.x(), origin_.x());
+    const std::int64_t y0 = cellOf(box.lo.y(), origin_.y()), y1 = cellOf(box.hi.y(), origin_.y());
+    if (double(x1 - x0 + 1) * double(y1 - y0 + 1) > 64) return everyone();
+    for (std::int64_t x = x0; x <= x1; ++x)
+        for (std::int64_t y = y0; y <= y1; ++y) {
+            auto it = std::lower_bound(entries_.begin(), entries_.end(), Entry{x, y, -1});
+            for (; it != entries_.end() && it->x == x && it->y == y; ++it) out.push_back(it->body);
+        }
+    out.insert(out.end(), large_.begin(), large_.end());
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 void findPairs(const std::vector<Aabb>& boxes, const std::vector<bool>& isStatic, int allPairsBelow,

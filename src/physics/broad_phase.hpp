@@ -31,7 +31,16 @@ public:
     void findPairs(const std::vector<Aabb>& boxes, const std::vector<bool>& isStatic, int allPairsBelow,
                    std::vector<std::pair<int, int>>& pairs);
 
+    // Every body whose box, as the last findPairs() saw it, may overlap `box` (a superset:
+    // the bodies listed in the cells `box` covers, and the large ones; every body when the last
+    // call tested all pairs or `box` covers more than 64 cells). Sorted, without repeats.
+    void query(const Aabb& box, std::vector<int>& out) const;
+
 private:
+    int bodies_ = 0;
+    bool grid_ = false;
+    double cell_ = 1;
+    Vec2 origin_ = Vec2::Zero();
     struct Entry {
         std::int64_t x, y;  // cell
         int body;

@@ -328,7 +328,13 @@ void SteppedWorld::resolveImpacts() {
         for (int body : {e.a, e.b}) {
             if (bodies_[body].isStatic || inContact_[body]) continue;
             const Body atE = advanced(virtualStart(body), gravityOn(body), e.t);
-            for (int other = 0; other < int(bodies_.size()); ++other) {
+            // Where it can reach in the rest of the step, grown by the largest reach any other
+            // body was given in the broad phase (their boxes there hold them over the step).
+            const double reachOut = radius_[body] + atE.velocity.norm() * dt + std::abs(atE.angularVelocity) * radius_[body] * dt +
+                                    0.5 * gravityOn(body).norm() * dt * dt;
+            broadPhase_.query(Aabb{atE.position - Vec2(reachOut, reachOut), atE.position + Vec2(reachOut, reachOut)},
+                              nearby_);
+            for (int other : nearby_) {
                 if (other == body || inContact_[other] || (bodies_[other].isStatic && bodies_[body].isStatic)) continue;
                 // Bounding circles that cannot meet in the rest of the step need no search; the
                 // other body's centre at e.t from its solver state, without building the body.

@@ -106,6 +106,7 @@ private:
     std::vector<std::pair<int, int>> pairs_;
     std::vector<char> pairHasContact_;  // per candidate pair: has a soft contact this step
     std::vector<char> inContact_;       // per body: a moving body with a lasting contact this step
+    std::vector<int> nearby_;           // resolveImpacts' broad-phase query
     std::vector<ContactConstraint> contacts_, previous_;
     std::vector<SolverBody> solver_;
     std::vector<ImpactEvent> impactEvents_;
