@@ -44,7 +44,10 @@ std::vector<EngineSetting> sweep(bool quick) {
         s.label = label;
         out.push_back(s);
     };
+    // The two engines' defaults first, one right after the other: the ratios between them are
+    // the ones the verdict prints, and a machine's load drifts less over seconds than minutes.
     out.push_back(impulseDefault());
+    if (box2dAvailable()) out.push_back(box2dDefault());
     for (int n : quick ? std::vector<int>{1, 8} : std::vector<int>{1, 2, 8}) {
         EngineSetting s = impulseDefault();
         s.impulse.substeps = n;
@@ -69,7 +72,6 @@ std::vector<EngineSetting> sweep(bool quick) {
         }
     }
     if (!box2dAvailable()) return out;
-    out.push_back(box2dDefault());
     for (int n : quick ? std::vector<int>{1} : std::vector<int>{1, 2, 4, 16}) {
         EngineSetting s = box2dDefault();
         s.box2dVelocityIterations = n;
@@ -197,6 +199,20 @@ void printVerdicts(std::ostream& os, const std::vector<BenchRow>& rows) {
         if (scene == "pyramid-20")
             os << ", stands: " << (a->metrics.at("stands") ? "yes" : "no") << (b ? std::string(" vs ") + (b->metrics.at("stands") ? "yes" : "no") : "");
         os << "\n";
+        if (!b) continue;
+        // The target: at equal or better error, time per step at most Box2D's. The
+        // cheapest impulse setting of the sweep whose error is at most Box2D's default's.
+        const BenchRow* best = nullptr;
+        for (const BenchRow& r : rows) {
+            if (r.scene != scene || r.setting.engine != "impulse") continue;
+            if (r.metrics.at(m) > b->metrics.at(m)) continue;
+            if (scene == "pyramid-20" && !r.metrics.at("stands")) continue;
+            if (!best || r.usPerStep < best->usPerStep) best = &r;
+        }
+        if (best)
+            os << "    cheapest impulse setting at equal or better error: " << best->setting.label << ", "
+               << fixed(best->usPerStep, 4) << " us, ratio " << fixed(best->usPerStep / b->usPerStep, 3) << " ("
+               << m << " " << fixed(best->metrics.at(m), 3) << ")\n";
     }
     std::vector<const BenchRow*> scaling;
     for (const BenchRow& r : rows)

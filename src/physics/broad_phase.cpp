@@ -37,6 +37,7 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
     origin_ = origin;
     large_.clear();
     entries_.clear();
+    firstCell_.resize(n);
     // Cells are counted from the lower corner of all boxes; a coordinate beyond 2^62 cells from
     // it (a box 1e9 m wide over 1e-9 m bodies) is clamped, which only makes that body "large".
     auto cellOf = [&](double x, double o) {
@@ -45,6 +46,7 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
     for (int i = 0; i < n; ++i) {
         const std::int64_t x0 = cellOf(boxes[i].lo.x(), origin.x()), x1 = cellOf(boxes[i].hi.x(), origin.x());
         const std::int64_t y0 = cellOf(boxes[i].lo.y(), origin.y()), y1 = cellOf(boxes[i].hi.y(), origin.y());
+        firstCell_[i] = {x0, y0};
         // Counted in double: a body a billion cells wide must not overflow the count.
         if (double(x1 - x0 + 1) * double(y1 - y0 + 1) > 16) {
             large_.push_back(i);
@@ -64,9 +66,11 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
             for (size_t b = a + 1; b < end; ++b) {
                 const int i = entries_[a].body, j = entries_[b].body;
                 if ((isStatic[i] && isStatic[j]) || !boxes[i].overlaps(boxes[j])) continue;
-                const double cx = std::max(boxes[i].lo.x(), boxes[j].lo.x());
-                const double cy = std::max(boxes[i].lo.y(), boxes[j].lo.y());
-                if (cellOf(cx, origin.x()) != entries_[begin].x || cellOf(cy, origin.y()) != entries_[begin].y) continue;
+                // The cell of the overlap's lower corner: cellOf is monotonic, so it is the larger
+                // of the two bodies' first cells along each axis.
+                if (std::max(firstCell_[i].first, firstCell_[j].first) != entries_[begin].x ||
+                    std::max(firstCell_[i].second, firstCell_[j].second) != entries_[begin].y)
+                    continue;
                 pairs.emplace_back(std::min(i, j), std::max(i, j));
             }
         begin = end;

@@ -48,6 +48,7 @@ private:
     };
     std::vector<Entry> entries_;  // kept between calls: no allocation once grown
     std::vector<int> large_;
+    std::vector<std::pair<std::int64_t, std::int64_t>> firstCell_;  // per body: the cell of its lower corner
 };
 
 // The same without keeping the order between calls.

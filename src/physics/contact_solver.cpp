@@ -50,8 +50,8 @@ double effectiveMass(const SolverBody& A, const SolverBody& B, const ContactPoin
 // and both impulses come out pushing (x >= 0); otherwise false, and the points are solved one by
 // one. Updates the velocities in place.
 bool solveBlock(ContactConstraint& c, const SolverBody& A, const SolverBody& B, const ContactSolveSettings& s,
-                bool useBias, double& vAx, double& vAy, double& wA, double& vBx, double& vBy, double& wB,
-                double dCentres) {
+                bool useBias, double (&v)[6], double dCentres) {
+    double &vAx = v[0], &vAy = v[1], &wA = v[2], &vBx = v[3], &vBy = v[4], &wB = v[5];
     const double nx = c.normal.x(), ny = c.normal.y();
     const double mA = A.invMass, iA = s.rotation ? A.invI : 0.0;
     const double mB = B.invMass, iB = s.rotation ? B.invI : 0.0;
@@ -154,10 +154,16 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
         // effective-mass matrix K gives both impulses from one velocity state, so neither point
         // is solved with the other's impulse already in. A fixed order would lean a box resting
         // flat, which then spins or slides.
-        if (c.pointCount == 2 && solveBlock(c, A, B, s, useBias, vAx, vAy, wA, vBx, vBy, wB, dCentres)) {
-            pushed = true;
-        } else
-        for (int k = 0; k < c.pointCount; ++k) {
+        // (The velocities go in and out by copy, so that the locals above stay in registers.)
+        bool blocked = false;
+        if (c.pointCount == 2) {
+            double v[6] = {vAx, vAy, wA, vBx, vBy, wB};
+            if ((blocked = solveBlock(c, A, B, s, useBias, v, dCentres))) {
+                vAx = v[0], vAy = v[1], wA = v[2], vBx = v[3], vBy = v[4], wB = v[5];
+                pushed = true;
+            }
+        }
+        for (int k = 0; k < (blocked ? 0 : c.pointCount); ++k) {
             ContactPointConstraint& cp = c.points[s.reverse ? c.pointCount - 1 - k : k];
             // Separation now: the start-of-step separation plus how far the two material points
             // moved apart along n since: the centres' displacement plus the turn of the arms,
