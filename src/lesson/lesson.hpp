@@ -74,8 +74,9 @@ SimulationResult solveLesson(const Lesson& lesson);
 // Runs the lesson with the exact event-driven solver. Throws LessonError if nothing ever
 // collides, or the solver cannot get past an instant (named in the message).
 SimulationResult solveLessonExact(const Lesson& lesson);
-// The checks of solveLessonExact on a result of simulate().
-void requireExactSolution(const Lesson& lesson, const SimulationResult& result);
+// The checks of solveLessonExact on a result of simulate(). requireCollision = false leaves out
+// "nothing ever collides" (a time range that ends before the first collision is still a motion).
+void requireExactSolution(const Lesson& lesson, const SimulationResult& result, bool requireCollision = true);
 
 // Every key the loader knows, for documentation and suggestions.
 const std::vector<std::string>& lessonTopLevelKeys();

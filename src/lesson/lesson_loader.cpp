@@ -792,7 +792,7 @@ SimulationResult solveLessonExact(const Lesson& lesson) {
     return result;
 }
 
-void requireExactSolution(const Lesson& lesson, const SimulationResult& result) {
+void requireExactSolution(const Lesson& lesson, const SimulationResult& result, bool requireCollision) {
     if (const auto& bad = result.nonFinite) {
         // The loader's ranges keep a lesson's own numbers finite; this is what is left: a
         // combination of them that overflows double precision (or a solver bug). Never printed
@@ -815,7 +815,7 @@ void requireExactSolution(const Lesson& lesson, const SimulationResult& result) 
         if (lesson.settings.duration) msg += " (a shorter 'duration' may end the lesson before this)";
         throw LessonError(lesson.path, lesson.durationAt, lesson.settings.duration ? "duration" : "", msg);
     }
-    if (result.collisions.empty()) {
+    if (requireCollision && result.collisions.empty()) {
         std::string msg = "nothing ever collides in this lesson";
         if (lesson.settings.duration)
             msg += " within its duration of " + show(*lesson.settings.duration) + " s";

@@ -41,7 +41,7 @@ LessonSolution runStepped(const Lesson& lesson, std::string reason) {
 
 }  // namespace
 
-LessonSolution solveLessonWith(const Lesson& lesson) {
+LessonSolution solveLessonWith(const Lesson& lesson, bool requireCollision) {
     const std::string& mode = lesson.solver.mode;
     if (mode == "stepped") return runStepped(lesson, "the lesson (or --mode) asks for it");
     const long moving = std::count_if(lesson.bodies.begin(), lesson.bodies.end(), [](const Body& b) { return !b.isStatic; });
@@ -51,21 +51,15 @@ LessonSolution solveLessonWith(const Lesson& lesson) {
             << ", are a scene for the time-stepped solver";
         if (lesson.settings.duration) return runStepped(lesson, why.str());
     }
-    if (mode == "exact") {
-        LessonSolution out;
-        out.result = solveLessonExact(lesson);
-        out.reason = "the lesson (or --mode) asks for it";
-        return out;
-    }
-    // auto: the exact solver wherever it can serve.
+    // exact, or auto: the exact solver wherever it can serve.
     LessonSolution out;
     out.result = simulate(lesson.bodies, lesson.settings);
     const bool cannotModel = out.result.stop == StopReason::Stalled || out.result.stop == StopReason::TooManyEvents;
-    if (cannotModel && lesson.settings.duration)
+    if (mode == "auto" && cannotModel && lesson.settings.duration)
         return runStepped(lesson, "auto: the exact solver stopped (" + out.result.problem +
                                       "), so the time-stepped solver runs the scene");
-    requireExactSolution(lesson, out.result);
-    out.reason = "auto: the exact solver can serve this scene";
+    requireExactSolution(lesson, out.result, requireCollision);
+    out.reason = mode == "exact" ? "the lesson (or --mode) asks for it" : "auto: the exact solver can serve this scene";
     return out;
 }
 

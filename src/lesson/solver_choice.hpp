@@ -28,7 +28,8 @@ constexpr int kAutoSteppedAbove = 50;
 //  - "stepped": the time-stepped solver for the lesson's duration (required);
 //  - "auto": exact, unless more than kAutoSteppedAbove bodies move, or the exact solver stops at
 //    a contact it cannot model; then stepped, if the lesson has a duration.
-// Throws LessonError naming the file and key when the chosen solver cannot serve the lesson.
-LessonSolution solveLessonWith(const Lesson& lesson);
+// Throws LessonError naming the file and key when the chosen solver cannot serve the lesson, and
+// (unless requireCollision is false, for a motion drawn over a time range) when nothing collides.
+LessonSolution solveLessonWith(const Lesson& lesson, bool requireCollision = true);
 
 }  // namespace impulse

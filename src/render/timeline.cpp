@@ -24,24 +24,15 @@ std::pair<double, double> defaultTimeRange(const SimulationResult& r, std::optio
 
 SimulationResult motionUpTo(const Lesson& lesson, const SimulationResult& first, double end) {
     // The same solver the lesson chooses ([solver], auto), run for the longer time. A range that
-    // ends before anything collides is still a motion to draw, so the exact solver's result is
-    // taken as it is unless it could not go on.
+    // ends before anything collides is still a motion to draw.
     Lesson longer = lesson;
     longer.settings.duration = std::max(end, lesson.settings.duration.value_or(0.0));
     if (!(*longer.settings.duration > 0)) return first;
-    const std::string upTo = "the motion cannot be computed up to t = " + std::to_string(*longer.settings.duration) + " s: ";
-    if (lesson.solver.mode != "stepped") {
-        SimulationResult exact = simulate(longer.bodies, longer.settings);
-        const bool cannotModel = exact.stop == StopReason::Stalled || exact.stop == StopReason::TooManyEvents;
-        if (exact.stop == StopReason::NonFinite || (cannotModel && lesson.solver.mode == "exact"))
-            throw RenderError(upTo + exact.problem + " (choose a shorter range with --to)");
-        if (!cannotModel) return exact;
-        longer.solver.mode = "stepped";  // auto: what solveLessonWith does when the exact solver stops
-    }
     try {
-        return solveLessonWith(longer).result;
+        return solveLessonWith(longer, false).result;
     } catch (const LessonError& e) {
-        throw RenderError(upTo + e.message() + " (choose a shorter range with --to)");
+        throw RenderError("the motion cannot be computed up to t = " + std::to_string(*longer.settings.duration) +
+                          " s: " + e.message() + " (choose a shorter range with --to)");
     }
 }
 
