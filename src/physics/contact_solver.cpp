@@ -44,6 +44,29 @@ double effectiveMass(const SolverBody& A, const SolverBody& B, const ContactPoin
     return k > 0 ? 1 / k : 0;
 }
 
+// Separation of a point now: the start-of-step separation plus how far the two material points
+// moved apart along n since: the centres' displacement (dCentres) plus the turn of the arms,
+// (R(q) r - r) . n = (cos q - 1)(r . n) + sin q (r x n).
+inline double currentSeparation(const SolverBody& A, const SolverBody& B, const ContactPointConstraint& cp,
+                                double dCentres) {
+    const double shiftA = (A.cosDq - 1) * cp.rdA + A.sinDq * cp.rnA;
+    const double shiftB = (B.cosDq - 1) * cp.rdB + B.sinDq * cp.rnB;
+    return cp.baseSeparation + dCentres + shiftB - shiftA;
+}
+
+// How a normal row is solved at separation sep: a speculative point (still apart) may close the
+// gap within this sub-step and no more, rigidly; an overlapping one, with the bias on, is pushed
+// out softly (at most pushoutSpeed) beyond the slop; without the bias (relax) it is rigid.
+struct RowBias {
+    double bias = 0, massScale = 1, impulseScale = 0;
+};
+inline RowBias rowBias(double sep, const ContactConstraint& c, const ContactSolveSettings& s, bool useBias) {
+    if (sep > 0) return {sep * s.invH, 1, 0};
+    if (!useBias) return {};
+    return {std::max(c.softness.biasRate * std::min(0.0, sep + s.linearSlop), -s.pushoutSpeed), c.softness.massScale,
+            c.softness.impulseScale};
+}
+
 // The block solve of a two-point contact's normal rows (Box2D 2.4's block solver, with the soft
 // step's scaling): x = lambda - massScale K^-1 (vn + bias) - impulseScale lambda, taken when both
 // points are in the same regime (both speculative, or both overlapping), K is well conditioned,
@@ -57,21 +80,10 @@ bool solveBlock(ContactConstraint& c, const SolverBody& A, const SolverBody& B, 
     const double mB = B.invMass, iB = s.rotation ? B.invI : 0.0;
     ContactPointConstraint& p1 = c.points[0];
     ContactPointConstraint& p2 = c.points[1];
-    double sep[2], bias[2];
-    bool speculative[2];
-    for (int k = 0; k < 2; ++k) {
-        const ContactPointConstraint& cp = c.points[k];
-        const double shiftA = (A.cosDq - 1) * cp.rdA + A.sinDq * cp.rnA;
-        const double shiftB = (B.cosDq - 1) * cp.rdB + B.sinDq * cp.rnB;
-        sep[k] = cp.baseSeparation + dCentres + shiftB - shiftA;
-        speculative[k] = sep[k] > 0;
-        bias[k] = speculative[k] ? sep[k] * s.invH
-                  : useBias ? std::max(c.softness.biasRate * std::min(0.0, sep[k] + s.linearSlop), -s.pushoutSpeed)
-                            : 0.0;
-    }
-    if (speculative[0] != speculative[1]) return false;
-    const bool soft = !speculative[0] && useBias;
-    const double massScale = soft ? c.softness.massScale : 1.0, impulseScale = soft ? c.softness.impulseScale : 0.0;
+    const double sep1 = currentSeparation(A, B, p1, dCentres), sep2 = currentSeparation(A, B, p2, dCentres);
+    if ((sep1 > 0) != (sep2 > 0)) return false;  // one speculative, one overlapping: not one regime
+    const RowBias r1 = rowBias(sep1, c, s, useBias), r2 = rowBias(sep2, c, s, useBias);
+    const double massScale = r1.massScale, impulseScale = r1.impulseScale;  // the same for both in one regime
     const double k11 = mA + mB + iA * p1.rnA * p1.rnA + iB * p1.rnB * p1.rnB;
     const double k22 = mA + mB + iA * p2.rnA * p2.rnA + iB * p2.rnB * p2.rnB;
     const double k12 = mA + mB + iA * p1.rnA * p2.rnA + iB * p1.rnB * p2.rnB;
@@ -79,7 +91,7 @@ bool solveBlock(ContactConstraint& c, const SolverBody& A, const SolverBody& B, 
     if (!(k11 * k11 < 1000 * det)) return false;  // the two rows are nearly one: solve them one by one
     const double vn1 = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * p1.rnB - wA * p1.rnA;
     const double vn2 = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * p2.rnB - wA * p2.rnA;
-    const double b1 = vn1 + bias[0], b2 = vn2 + bias[1];
+    const double b1 = vn1 + r1.bias, b2 = vn2 + r2.bias;
     // K^-1 b for the 2x2 system.
     const double d1 = (k22 * b1 - k12 * b2) / det, d2 = (k11 * b2 - k12 * b1) / det;
     const double x1 = p1.normalImpulse - massScale * d1 - impulseScale * p1.normalImpulse;
@@ -165,21 +177,8 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
         }
         for (int k = 0; k < (blocked ? 0 : c.pointCount); ++k) {
             ContactPointConstraint& cp = c.points[s.reverse ? c.pointCount - 1 - k : k];
-            // Separation now: the start-of-step separation plus how far the two material points
-            // moved apart along n since: the centres' displacement plus the turn of the arms,
-            // (R(q) r - r) . n = (cos q - 1)(r . n) + sin q (r x n).
-            const double shiftA = (A.cosDq - 1) * cp.rdA + A.sinDq * cp.rnA;
-            const double shiftB = (B.cosDq - 1) * cp.rdB + B.sinDq * cp.rnB;
-            const double sep = cp.baseSeparation + dCentres + shiftB - shiftA;
-
-            double bias = 0, massScale = 1, impulseScale = 0;
-            if (sep > 0) {
-                bias = sep * s.invH;  // speculative: the gap may close within this sub-step, not more
-            } else if (useBias) {
-                bias = std::max(c.softness.biasRate * std::min(0.0, sep + s.linearSlop), -s.pushoutSpeed);
-                massScale = c.softness.massScale;
-                impulseScale = c.softness.impulseScale;
-            }
+            const RowBias r = rowBias(currentSeparation(A, B, cp, dCentres), c, s, useBias);
+            const double bias = r.bias, massScale = r.massScale, impulseScale = r.impulseScale;
             // Normal velocity of B's material point relative to A's: (vB - vA) . n + wB (rB x n) - wA (rA x n)
             const double vn = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * cp.rnB - wA * cp.rnA;
             const double newImpulse =
