@@ -106,15 +106,21 @@ double SteppedWorld::reachOverStep(int i) const {
     return (b.velocity.norm() + std::abs(b.angularVelocity) * radius_[i]) * h_ + 0.5 * gravity_.norm() * h_ * h_;
 }
 
-// How much the gap between bodies a and b can close in time dt, from their relative motion:
+namespace {
+// How much the gap between two bodies can close in time dt, from their relative motion:
 // |va - vb| dt + (|wa| rho_a + |wb| rho_b) dt + |ga - gb| dt^2 / 2 (gravity cancels between two
 // moving bodies, so a column falling together is not a column of impacts waiting to happen).
+double closingBound(const Vec2& va, double wa, double rhoA, const Vec2& ga, const Vec2& vb, double wb, double rhoB,
+                    const Vec2& gb, double dt) {
+    return ((va - vb).norm() + std::abs(wa) * rhoA + std::abs(wb) * rhoB) * dt + 0.5 * (ga - gb).norm() * dt * dt;
+}
+}  // namespace
+
 double SteppedWorld::closingOverStep(int a, int b, double dt) const {
     const Body& A = bodies_[a];
     const Body& B = bodies_[b];
-    return ((A.velocity - B.velocity).norm() + std::abs(A.angularVelocity) * radius_[a] +
-            std::abs(B.angularVelocity) * radius_[b]) * dt +
-           0.5 * (gravityOn(a) - gravityOn(b)).norm() * dt * dt;
+    return closingBound(A.velocity, A.angularVelocity, radius_[a], gravityOn(a), B.velocity, B.angularVelocity,
+                        radius_[b], gravityOn(b), dt);
 }
 
 // When two bodies, moving freely, first touch within `horizon`. Two circles under the same
@@ -342,9 +348,8 @@ void SteppedWorld::resolveImpacts() {
                 const Vec2 g = gravityOn(other);
                 const Vec2 oAt = bodies_[other].position + so.dp + so.v * e.t + 0.5 * g * e.t * e.t;
                 const Vec2 oV = so.v + g * e.t;
-                const double reach = ((atE.velocity - oV).norm() + std::abs(atE.angularVelocity) * radius_[body] +
-                                      std::abs(so.w) * radius_[other]) * dt +
-                                     0.5 * (gravityOn(body) - g).norm() * dt * dt;
+                const double reach = closingBound(atE.velocity, atE.angularVelocity, radius_[body], gravityOn(body), oV,
+                                                  so.w, radius_[other], g, dt);
                 if ((atE.position - oAt).norm() - radius_[body] - radius_[other] > reach) continue;
                 if (hasContactNow(std::min(body, other), std::max(body, other))) continue;
                 const Body oAtE = advanced(virtualStart(other), g, e.t);
