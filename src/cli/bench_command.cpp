@@ -160,6 +160,31 @@ void writeCharts(const std::string& dir, const std::vector<BenchRow>& rows, std:
     }
 }
 
+// bench.json, bench.csv and one chart per scene with an error metric, into o.out. Returns the
+// JSON document and the paths written, in that order.
+std::pair<nlohmann::json, std::vector<std::string>> writeResults(const BenchOptions& o, const std::vector<BenchRow>& rows) {
+    std::filesystem::create_directories(o.out);
+    nlohmann::json doc;
+    doc["rows"] = nlohmann::json::array();
+    for (const BenchRow& r : rows) doc["rows"].push_back(rowJson(r));
+    doc["quick"] = o.quick;
+    const std::string jsonPath = (std::filesystem::path(o.out) / "bench.json").string();
+    const std::string csvPath = (std::filesystem::path(o.out) / "bench.csv").string();
+    std::ofstream json(jsonPath);
+    json << doc.dump(2) << "\n";
+    if (!json) throw std::runtime_error("cannot write " + jsonPath);
+    writeCsv(csvPath, rows);
+    std::vector<std::string> written = {jsonPath, csvPath};
+    writeCharts(o.out, rows, written);
+    return {doc, written};
+}
+
+void printWritten(std::ostream& os, const std::vector<std::string>& written) {
+    os << "Wrote";
+    for (size_t i = 0; i < written.size(); ++i) os << (i ? ", " : " ") << written[i];
+    os << "\n";
+}
+
 const BenchRow* find(const std::vector<BenchRow>& rows, const std::string& scene, const std::string& engine) {
     for (const BenchRow& r : rows)
         if (r.scene == scene && r.setting.engine == engine && r.setting.isDefault) return &r;
@@ -277,17 +302,7 @@ int benchScenes(const BenchOptions& o) {
         rows.push_back(r);
     }
 
-    std::filesystem::create_directories(o.out);
-    nlohmann::json doc;
-    doc["rows"] = nlohmann::json::array();
-    for (const BenchRow& r : rows) doc["rows"].push_back(rowJson(r));
-    doc["quick"] = o.quick;
-    const std::string jsonPath = (std::filesystem::path(o.out) / "bench.json").string();
-    const std::string csvPath = (std::filesystem::path(o.out) / "bench.csv").string();
-    std::ofstream(jsonPath) << doc.dump(2) << "\n";
-    writeCsv(csvPath, rows);
-    std::vector<std::string> charts;
-    writeCharts(o.out, rows, charts);
+    const auto [doc, written] = writeResults(o, rows);
     if (o.json) {
         std::cout << doc.dump(2) << "\n";
         return 0;
@@ -299,9 +314,7 @@ int benchScenes(const BenchOptions& o) {
                   << " KiB at step 100, " << rows.back().metrics["rss_at_end_kib"] << " KiB at step "
                   << rows.back().metrics["steps"] << "; peak of the whole benchmark "
                   << rows.back().metrics["peak_rss_kib"] << " KiB\n";
-    std::cout << "Wrote " << jsonPath << ", " << csvPath;
-    for (const auto& c : charts) std::cout << ", " << c;
-    std::cout << "\n";
+    printWritten(std::cout, written);
     return 0;
 }
 
@@ -325,20 +338,13 @@ int benchOneLesson(const BenchOptions& o, const std::string& argv0) {
     budget.repeats = o.repeats > 0 ? o.repeats : 3;
     std::vector<BenchRow> rows;
     for (const EngineSetting& s : sweep(o.quick)) rows.push_back(benchLesson(scene, exact ? &*exact : nullptr, s, budget));
-    std::filesystem::create_directories(o.out);
-    nlohmann::json doc;
-    doc["rows"] = nlohmann::json::array();
-    for (const BenchRow& row : rows) doc["rows"].push_back(rowJson(row));
-    std::ofstream(std::filesystem::path(o.out) / "bench.json") << doc.dump(2) << "\n";
-    writeCsv((std::filesystem::path(o.out) / "bench.csv").string(), rows);
-    std::vector<std::string> charts;
-    if (exact) writeCharts(o.out, rows, charts);
+    // Without the exact solver the rows have no error metric, and so no chart.
+    const auto [doc, written] = writeResults(o, rows);
     if (o.json) std::cout << doc.dump(2) << "\n";
     else {
         printTable(std::cout, rows);
-        std::cout << "Errors are against the exact solver at the same instant. Wrote " << o.out << "/bench.json, bench.csv";
-        for (const auto& c : charts) std::cout << ", " << c;
-        std::cout << "\n";
+        std::cout << "Errors are against the exact solver at the same instant. ";
+        printWritten(std::cout, written);
     }
     return 0;
 }
