@@ -64,6 +64,8 @@ add_library(impulse_physics STATIC
   src/physics/exact_support.cpp
   src/physics/compound.cpp
   src/physics/carrier.cpp
+  src/physics/hinged_chain.cpp
+  src/physics/chain_impact.cpp
   src/physics/pinned_motion.cpp
   src/physics/impact_events.cpp)
 target_include_directories(impulse_physics PUBLIC src)
@@ -99,6 +101,7 @@ target_compile_definitions(impulse_lesson PRIVATE
 add_library(impulse_explain STATIC
   src/explain/format.cpp
   src/explain/body_data.cpp
+  src/explain/chain_balance.cpp
   src/explain/solution_steps.cpp
   src/explain/json_report.cpp
   src/explain/stepped_summary.cpp

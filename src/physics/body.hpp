@@ -1,6 +1,7 @@
 // A rigid body in the plane: pose, velocity, and mass properties.
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include "shape.hpp"
@@ -26,6 +27,8 @@ struct RopeTie {
     double restitution = 0;      // e of its jerk
 };
 
+struct HingedChain;  // hinged_chain.hpp
+
 struct Body {
     Shape shape = Circle{};
     Vec2 position = Vec2::Zero();   // m, centre of mass
@@ -39,6 +42,11 @@ struct Body {
     bool isStatic = false;
     std::optional<FixedPin> pin;    // set only by the exact solver, for a pinned body
     std::optional<RopeTie> rope;    // set only by the exact solver, for a roped body
+    // Set only by the exact solver, for a member of a hinged chain: the whole chain at this
+    // body's instant (shared by its members), and which member this body is. The body moves
+    // with the chain (motion.hpp), not on its own.
+    std::shared_ptr<const HingedChain> chain;
+    int chainMember = -1;
 
     // World position of a point given in the body's frame.
     Vec2 toWorld(const Vec2& local) const { return position + rotate(local, angle); }

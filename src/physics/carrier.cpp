@@ -117,6 +117,8 @@ std::vector<Body> expandCarriers(const std::vector<Body>& carriers, const std::v
             out[plainBody[c]] = carriers[c];
             out[plainBody[c]].pin.reset();
             out[plainBody[c]].rope.reset();
+            out[plainBody[c]].chain.reset();
+            out[plainBody[c]].chainMember = -1;
             continue;
         }
         const auto& parts = std::get<Compound>(carriers[c].shape).parts;

@@ -19,6 +19,8 @@ Body partBody(const Body& compound, int k) {
     b.invInertia = compound.isStatic || p.inertia == 0 ? 0.0 : 1.0 / p.inertia;
     b.pin.reset();
     b.rope.reset();
+    b.chain.reset();
+    b.chainMember = -1;
     return b;
 }
 

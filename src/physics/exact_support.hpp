@@ -13,7 +13,7 @@
 namespace impulse {
 
 // Nothing when simulate() models every joint of the scene exactly; otherwise why not, in a
-// sentence that names the joint by its index ("joint 2 pins two bodies to each other: ...").
+// sentence that names the joint by its index ("joint 2 ties two bodies to each other: ...").
 std::optional<std::string> exactSolverLimit(const std::vector<Body>& bodies, const WorldSettings& settings);
 
 }  // namespace impulse

@@ -16,7 +16,8 @@ struct Acceleration {
 //   x(t) = x0 + v0 t + a t^2 / 2,   v(t) = v0 + a t,
 //   theta(t) = theta0 + w0 t + alpha t^2 / 2,   w(t) = w0 + alpha t.
 // Exact for any dt: no integration error accumulates between events. A pinned body turns about
-// its pin instead (pinned_motion.hpp; accel.linear is then the gravity acting on it).
+// its pin instead (pinned_motion.hpp; accel.linear is then the gravity acting on it), and a
+// member of a hinged chain moves with its chain (hinged_chain.hpp).
 Body advanced(const Body& body, const Acceleration& accel, double dt);
 inline Body advanced(const Body& body, const Vec2& accel, double dt) { return advanced(body, Acceleration{accel, 0}, dt); }
 

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "collide.hpp"
+#include "hinged_chain.hpp"
 #include "motion.hpp"
 #include "pinned_motion.hpp"
 
@@ -13,6 +14,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool swinging(const Body& b) { return b.rope && b.rope->taut; }
+// Held by a pin, a taut rope or a hinged chain: its points' speeds need the bounds below.
+bool held(const Body& b) { return b.pin || b.chain || swinging(b); }
 
 struct PairMotion {
     const Body& a;
@@ -25,7 +28,7 @@ struct PairMotion {
     // Longest step from t that cannot close more than the separation d (see the header): no
     // point approaches faster than V + A dt, with the spins' angular accelerations in A.
     double safeStep(double t, double d) const {
-        if (a.pin || b.pin || swinging(a) || swinging(b)) return pinnedSafeStep(t, d);
+        if (held(a) || held(b)) return pinnedSafeStep(t, d);
         const Vec2 vRel = (b.velocity + accB.linear * t) - (a.velocity + accA.linear * t);
         const double ra = boundingRadius(a.shape), rb = boundingRadius(b.shape);
         const double spin = std::abs(a.angularVelocity + accA.angular * t) * ra +
@@ -45,6 +48,12 @@ struct PairMotion {
 // speed grows at most as fast as |alpha|max (|C - O| + rho) (pinned_motion.hpp).
 double pointSpeedBound(const Body& start, const Acceleration& acc, double t, double& growth) {
     const double rho = boundingRadius(start.shape);
+    if (start.chain) {
+        // From the chain's energy (hinged_chain.hpp).
+        const ChainBounds cb = chainBounds(*start.chain, start.chainMember);
+        growth = cb.growth;
+        return cb.speed0 + cb.growth * t;
+    }
     if (swinging(start)) {
         // On a taut rope the centre's speed changes only by gravity's tangential part.
         const Body now = advanced(start, acc, t);
@@ -157,10 +166,21 @@ std::optional<double> timeOfImpact(const Body& a, const Acceleration& accA, cons
 }
 
 double escapeTime(const Body& a, const Vec2& accA, const Body& b, const Vec2& accB) {
-    if (a.pin || b.pin || swinging(a) || swinging(b)) {
+    if (held(a) || held(b)) {
         // A pinned body stays within |C - O| + rho of its pin (a swinging one within L + rho of
-        // its anchor): seen as a still disc there.
+        // its anchor, a chain's member within the chain's reach of its world pin or its centre
+        // of mass): seen as a disc there, still or flying with the free chain's centre.
         const auto still = [](const Body& x, const Vec2& acc) {
+            if (x.chain) {
+                const ChainBounds cb = chainBounds(*x.chain, x.chainMember);
+                Body s = x;
+                s.chain.reset();
+                s.shape = Circle{cb.reach};
+                s.position = cb.anchor;
+                s.velocity = cb.anchorVelocity;
+                s.angularVelocity = 0;
+                return std::pair<Body, Vec2>{s, cb.anchorMoves ? acc : Vec2(Vec2::Zero())};
+            }
             if (!x.pin && !swinging(x)) return std::pair<Body, Vec2>{x, acc};
             const Vec2 O = x.pin ? x.pin->point : x.rope->anchor;
             Body s = x;

@@ -90,6 +90,38 @@ struct PartTrace {
     Vec2 centre = Vec2::Zero();    // c_i, its own centre of mass (world, at the instant)
 };
 
+// A hinged chain struck at one of its members (hinged_chain.hpp): how every member and every pin
+// took the impact. The impulse formula's term for this side is the chain's inverse mass along n
+// at the contact, n . K n, in place of 1/m + (r x n)^2 / I.
+struct ChainMemberTrace {
+    int body = 0;                   // the lesson body (a welded member: its first body)
+    double mass = 0, inertia = 0;   // kg, kg m^2 about its own centre
+    Vec2 centre = Vec2::Zero();     // m, world
+    BodyState before, after;
+    Vec2 impulse = Vec2::Zero();    // N s, all it received: m (v' - v)
+    double angularImpulse = 0;      // N m s about its centre: I (w' - w)
+};
+
+struct HingeTrace {
+    int joint = -1;                 // the lesson's [[joint]]
+    int body1 = 0, body2 = -1;      // -1: the fixed world
+    Vec2 point = Vec2::Zero();      // m, world
+    Vec2 impulse = Vec2::Zero();    // N s, the pin's reaction on body1 (body2 takes the opposite)
+};
+
+struct ChainTrace {
+    std::vector<ChainMemberTrace> members;
+    std::vector<HingeTrace> hinges;
+    int struck = 0;                 // index into members
+    std::array<std::array<double, 2>, 2> inverseMass{};  // K at the contact, world axes, 1/kg
+    double normalInverseMass = 0;   // n . K n, 1/kg
+    // The chain's angular momentum about the world pin (a chain pinned to the world) or the
+    // contact point, before and after: it changes by the contact impulse's moment about that
+    // point only (the world pin has none), and with the other body's is kept.
+    std::optional<Vec2> worldPin;
+    double angularMomentumBefore = 0, angularMomentumAfter = 0;
+};
+
 // How one side of an impact or blow moves: a body alone, several welded bodies (combined mass,
 // centre and inertia by the parallel-axis theorem), or a body turning about a fixed pin. The
 // solve used the side's mass properties below; the arms r1, r2 of the points run from `centre`,
@@ -102,6 +134,7 @@ struct SideTrace {
     std::optional<Vec2> pin;       // O: the side turns about this fixed point
     double pinInertia = 0;         // I_O = I_C + M |C - O|^2
     Vec2 pinImpulse = Vec2::Zero();  // the pin's reaction impulse on the side (N s): M dV - J
+    std::optional<ChainTrace> chain;  // the side is a member of a hinged chain
     bool welded() const { return parts.size() > 1; }
 };
 

@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <numeric>
 
 #include "audit.hpp"
 #include "carrier.hpp"
+#include "chain_impact.hpp"
 #include "collide.hpp"
 #include "collision_response.hpp"
 #include "compound.hpp"
 #include "energy.hpp"
+#include "hinged_chain.hpp"
 #include "impact_events.hpp"
 #include "motion.hpp"
 #include "corner_roll.hpp"
@@ -116,7 +120,10 @@ public:
         const bool ropes = std::any_of(settings.joints.begin(), settings.joints.end(), [](const Joint& j) {
             return j.type == JointType::Rope && j.body2 == kWorld;
         });
-        plain_ = allPlain(carriers) && !sticks && !ropes;
+        const bool hinges = std::any_of(settings.joints.begin(), settings.joints.end(), [](const Joint& j) {
+            return j.type == JointType::Pin && j.body2 != kWorld;
+        });
+        plain_ = allPlain(carriers) && !sticks && !ropes && !hinges;
         if (!plain_) {
             bodies_ = carriers.carriers;
             plainBody_ = carriers.plainBody;
@@ -140,6 +147,7 @@ public:
             speed = std::max(speed, b.velocity.norm() + std::abs(b.angularVelocity) * boundingRadius(b.shape));
         result_.velocityTolerance = 1e-9 * speed;
         toi_.tolerance = result_.tolerance;
+        if (hinges) buildChains(settings.joints);
     }
 
     // The algorithm, phase by phase.
@@ -212,7 +220,228 @@ private:
     // ---- carriers: welded bodies as one compound, pinned bodies (carrier.hpp)
 
     // A carrier that is one lesson body, not pinned: every phase treats it as before.
-    bool plainCarrier(int c) const { return plainBody_[c] >= 0 && !bodies_[c].pin && !bodies_[c].rope; }
+    bool plainCarrier(int c) const { return plainBody_[c] >= 0 && !bodies_[c].pin && !bodies_[c].rope && !bodies_[c].chain; }
+
+    // ---- hinged chains: carriers pinned to each other (hinged_chain.hpp)
+    struct ChainLink {
+        std::vector<int> carriers;  // the members, in carrier order
+        std::vector<ChainPin> pins;  // a, b index `carriers`
+    };
+
+    // Carriers joined by pins between bodies become chains; their pins to the world join the
+    // chain too (the carrier no longer turns on a pin of its own).
+    void buildChains(const std::vector<Joint>& joints) {
+        const int n = int(bodies_.size());
+        chainOf_.assign(n, -1);
+        std::vector<int> group(n);
+        std::iota(group.begin(), group.end(), 0);
+        const auto root = [&](int i) {
+            while (group[i] != i) i = group[i];
+            return i;
+        };
+        std::vector<char> hinged(n, 0);
+        for (const Joint& jt : joints) {
+            if (jt.type != JointType::Pin || jt.body2 == kWorld) continue;
+            const int a = carrierOfBody(jt.body1), b = carrierOfBody(jt.body2);
+            if (a < 0 || b < 0 || a == b) continue;  // welded to each other already: one body
+            hinged[a] = hinged[b] = 1;
+            const int ra = root(a), rb = root(b);
+            group[std::max(ra, rb)] = std::min(ra, rb);
+        }
+        const Vec2 g = result_.models.gravity ? settings_.gravity : Vec2(Vec2::Zero());
+        for (int r = 0; r < n; ++r) {
+            if (root(r) != r || !hinged[r]) continue;
+            ChainLink link;
+            std::vector<int> memberOf(n, -1);
+            for (int c = 0; c < n; ++c)
+                if (root(c) == r) memberOf[c] = int(link.carriers.size()), link.carriers.push_back(c);
+            std::vector<ChainPin> pins;
+            for (size_t k = 0; k < joints.size(); ++k) {
+                const Joint& jt = joints[k];
+                if (jt.type != JointType::Pin) continue;
+                const int a = carrierOfBody(jt.body1);
+                if (a < 0 || memberOf[a] < 0) continue;
+                const int b = jt.body2 == kWorld ? -1 : carrierOfBody(jt.body2);
+                if (b == a) continue;
+                ChainPin p;
+                p.a = memberOf[a];
+                p.b = b < 0 ? kWorld : memberOf[b];
+                p.world = jt.at;
+                p.joint = int(k);
+                pins.push_back(p);
+            }
+            std::vector<Body> members;
+            for (int c : link.carriers) {
+                Body m = bodies_[c];
+                m.pin.reset();
+                members.push_back(m);
+            }
+            const HingedChain chain = makeHingedChain(members, pins, g);
+            link.pins = chain.pins;
+            for (size_t m = 0; m < link.carriers.size(); ++m) {
+                bodies_[link.carriers[m]] = chain.members[m];
+                chainOf_[link.carriers[m]] = int(chains_.size());
+            }
+            chains_.push_back(link);
+            chainGravity_ = g;
+        }
+        refreshChains();
+    }
+
+    // The chain of link `ch` as its members are now.
+    HingedChain chainNow(int ch) const {
+        HingedChain c;
+        for (int k : chains_[ch].carriers) {
+            Body m = bodies_[k];
+            m.chain.reset();
+            m.chainMember = -1;
+            c.members.push_back(m);
+        }
+        c.pins = chains_[ch].pins;
+        c.gravity = chainGravity_;
+        return c;
+    }
+
+    // Every member carries its chain as it is now (motion.hpp moves it with the chain).
+    void refreshChains() {
+        for (int ch = 0; ch < int(chains_.size()); ++ch) {
+            const auto shared = std::make_shared<const HingedChain>(chainNow(ch));
+            for (int m = 0; m < int(chains_[ch].carriers.size()); ++m) {
+                Body& b = bodies_[chains_[ch].carriers[m]];
+                b.chain = shared;
+                b.chainMember = m;
+            }
+        }
+    }
+
+    bool sameChain(int i, int j) const {
+        return !chainOf_.empty() && chainOf_[i] >= 0 && chainOf_[i] == chainOf_[j];
+    }
+
+    // The lesson body of each member of chain ch (a welded member: its first body).
+    std::vector<int> chainBodies(int ch) const {
+        std::vector<int> out;
+        for (int c : chains_[ch].carriers) out.push_back(bodyOf(c, 0));
+        return out;
+    }
+
+    // A contact on a chain's member (chain_impact.hpp): the solve sees a stand-in with the
+    // chain's inverse mass at the contact; its impulse then moves the chain and loads its pins.
+    void resolveChainImpact(int bi, int bj, const Manifold& m, const ResponseSettings& rs, double t, bool tie) {
+        if (m.pointCount != 1)
+            return stall(t, "a two-point contact (an edge flat on an edge) on a hinged chain: the exact solver "
+                            "resolves one-point contacts on chains only (try --mode stepped)");
+        const Vec2 x = m.points[0].point;
+        const std::array<int, 2> cs{bi, bj};
+        const std::array<Body, 2> before{bodies_[bi], bodies_[bj]};
+        std::array<Body, 2> proxy;
+        std::array<std::optional<HingedChain>, 2> chainBefore;
+        std::array<Eigen::Matrix2d, 2> K;
+        for (int s = 0; s < 2; ++s) {
+            const Body& b = bodies_[cs[s]];
+            if (b.chain) {
+                chainBefore[s] = chainNow(chainOf_[cs[s]]);
+                K[s] = chainInverseMass(*chainBefore[s], b.chainMember, x);
+                proxy[s] = chainImpactProxy(b, K[s], x);
+            } else {
+                proxy[s] = impactProxy(b);
+            }
+        }
+        CollisionRecord rec = resolveCollision(proxy[0], proxy[1], m, rs);
+        Vec2 J = rec.points[0].j * rec.normal + rec.points[0].jt * rec.tangent;  // on side 1
+        std::array<std::optional<ChainImpulse>, 2> taken;
+        for (int s = 0; s < 2; ++s) {
+            const int c = cs[s];
+            if (!chainBefore[s]) {
+                takeFromProxy(bodies_[c], proxy[s]);
+                continue;
+            }
+            taken[s] = applyChainImpulse(*chainBefore[s], before[s].chainMember, x, s == 0 ? J : Vec2(-J));
+            const ChainLink& link = chains_[chainOf_[c]];
+            for (size_t k = 0; k < link.carriers.size(); ++k) bodies_[link.carriers[k]] = taken[s]->members[k];
+        }
+        refreshChains();
+        describeCarrierImpact(rec, bi, bj, m, before[0], before[1]);
+        for (int s = 0; s < 2; ++s) {
+            if (!chainBefore[s]) continue;
+            const int ch = chainOf_[cs[s]];
+            ChainTrace tr = chainTrace(*chainBefore[s], *taken[s], before[s].chainMember, K[s], x,
+                                       s == 0 ? rec.normal : Vec2(-rec.normal), chainBodies(ch));
+            PointTrace& pt = rec.points[0];
+            // The side's term of the formula is the chain's n . K n (the stand-in's split of it
+            // into 1/m and (r x n)^2 / I is not the member's), its arm the member's own.
+            (s == 0 ? pt.invMass1 : pt.invMass2) = tr.normalInverseMass;
+            (s == 0 ? pt.angular1 : pt.angular2) = 0;
+            (s == 0 ? pt.r1 : pt.r2) = x - before[s].position;
+            rec.sides[s].chain = std::move(tr);
+        }
+        auditChainImpact(rec, cs, before, chainBefore, taken);
+        rec.time = t;
+        rec.orderDependent = tie;
+        result_.collisions.push_back(rec);
+    }
+
+    // The audit over whole chains: every member's momentum and energy, the world pins' reactions
+    // as the external impulses (they have no moment about their own pin).
+    void auditChainImpact(CollisionRecord& rec, const std::array<int, 2>& cs, const std::array<Body, 2>& before,
+                          const std::array<std::optional<HingedChain>, 2>& chainBefore,
+                          const std::array<std::optional<ChainImpulse>, 2>& taken) {
+        ConservationAudit& au = rec.audit;
+        const Vec2 x = rec.points[0].point;
+        Vec2 O = x;
+        for (int s = 0; s < 2; ++s)
+            if (rec.sides[s].chain && rec.sides[s].chain->worldPin) O = *rec.sides[s].chain->worldPin;
+            else if (rec.sides[s].pin) O = *rec.sides[s].pin;
+        const Vec2 J = rec.points[0].j * rec.normal + rec.points[0].jt * rec.tangent;
+        au = ConservationAudit{};
+        au.referencePoint = O;
+        double pScale = J.norm(), lScale = 0;
+        for (int s = 0; s < 2; ++s) {
+            const auto add = [&](const Body& b0, const Body& b1) {
+                if (b0.isStatic) return;
+                au.momentumBefore += momentum(b0);
+                au.momentumAfter += momentum(b1);
+                au.energyBefore += carrierEnergy(b0);
+                au.energyAfter += carrierEnergy(b1);
+                au.angularMomentumBefore += carrierAngularMomentum(b0, O);
+                au.angularMomentumAfter += carrierAngularMomentum(b1, O);
+                pScale = std::max(pScale, b0.mass * b0.velocity.norm());
+                lScale = std::max(lScale, std::abs(b0.inertia * b0.angularVelocity) +
+                                              b0.mass * b0.velocity.norm() * ((b0.position - O).norm() + boundingRadius(b0.shape)));
+            };
+            if (chainBefore[s]) {
+                for (size_t k = 0; k < chainBefore[s]->members.size(); ++k)
+                    add(chainBefore[s]->members[k], taken[s]->members[k]);
+                for (size_t k = 0; k < chainBefore[s]->pins.size(); ++k) {
+                    if (chainBefore[s]->pins[k].b != kWorld) continue;
+                    const Vec2 R = taken[s]->pinImpulses[k];
+                    au.externalImpulse += R;
+                    au.externalAngularImpulse += cross(chainBefore[s]->pins[k].world - O, R);
+                }
+            } else {
+                add(before[s], bodies_[cs[s]]);
+                if (before[s].isStatic) {
+                    const Vec2 P = s == 0 ? Vec2(-J) : J;  // what the static side gives the other
+                    au.externalImpulse += P;
+                    au.externalAngularImpulse += cross(x - O, P);
+                }
+                if (rec.sides[s].pin) {
+                    au.externalImpulse += rec.sides[s].pinImpulse;
+                    au.externalAngularImpulse += cross(*rec.sides[s].pin - O, rec.sides[s].pinImpulse);
+                }
+            }
+        }
+        au.energyLost = au.energyBefore - au.energyAfter;
+        au.momentumError = (au.momentumAfter - au.momentumBefore - au.externalImpulse).norm();
+        au.angularMomentumError = std::abs(au.angularMomentumAfter - au.angularMomentumBefore - au.externalAngularImpulse);
+        // Newton's law at the contact, from the point velocities the stand-ins saw.
+        const PointTrace& pt = rec.points[0];
+        if (!rec.friction && std::abs(pt.vn) > 0) au.restitutionError = std::abs(pt.vnAfter + rec.restitution * pt.vn) / std::abs(pt.vn);
+        const double eps = 1e-10;
+        au.conserved = au.momentumError <= eps * std::max(pScale, 1e-300) &&
+                       au.angularMomentumError <= eps * std::max(lScale, 1e-300) &&
+                       au.energyLost >= -eps * std::max(au.energyBefore, 1e-300) && au.restitutionError <= 1e-9;
+    }
 
     // ---- a wheel rolling over a step's edge without slipping (Hibbeler's wheel and step)
     //
@@ -624,7 +853,8 @@ private:
         return restingAcceleration(b, rest_[i].normal, g, settings_.friction, result_.velocityTolerance);
     }
 
-    bool pairMatters(int i, int j) const { return !(bodies_[i].isStatic && bodies_[j].isStatic); }
+    // Two static bodies never meet, nor do two members of one chain (hinged rods touch at the hinge).
+    bool pairMatters(int i, int j) const { return !(bodies_[i].isStatic && bodies_[j].isStatic) && !sameChain(i, j); }
 
     // Approach slower than this (m/s) is round-off, not a collision: 1e-9 of the pair's own speeds
     // (so a slow pair in a fast scene still collides), and never below 1e-9 of sqrt(g L).
@@ -644,6 +874,7 @@ private:
             // A pendulum has no closed form: keyframes at most kPivotChunk apart, so the times of
             // impact and stateAt() integrate only that far from one (pinned_motion.hpp).
             if (bodies_[i].pin && result_.models.gravity && !bodies_[i].isStatic) best = std::min(best, t + kPivotChunk);
+            if (bodies_[i].chain) best = std::min(best, t + kPivotChunk);  // a chain has no closed form, even without gravity
             if (cornerPivot_.size() > size_t(i) && cornerPivot_[i])
                 best = std::min(best, t + cornerPivotEnd(i, std::min(kPivotChunk, end - t)));
             if (bodies_[i].rope && !bodies_[i].isStatic) {
@@ -723,10 +954,15 @@ private:
     }
 
     void advanceAll(double dt) {
+        for (int ch = 0; ch < int(chains_.size()); ++ch) {
+            const HingedChain moved = advancedChain(chainNow(ch), dt);
+            for (size_t m = 0; m < chains_[ch].carriers.size(); ++m) bodies_[chains_[ch].carriers[m]] = moved.members[m];
+        }
         for (size_t i = 0; i < bodies_.size(); ++i)
-            bodies_[i] = rest_[i].pivot    ? advancedOnPivot(bodies_[i], *rest_[i].pivot, settings_.gravity, dt)
+            if (chainOf_.empty() || chainOf_[i] < 0) bodies_[i] = rest_[i].pivot    ? advancedOnPivot(bodies_[i], *rest_[i].pivot, settings_.gravity, dt)
                          : rest_[i].corner ? advancedOverCorner(bodies_[i], *rest_[i].corner, settings_.gravity, dt)
                                            : advanced(bodies_[i], accelerationOf(int(i)), dt);
+        refreshChains();
     }
 
     // Largest approach speed over the manifold's points (> 0: approaching).
@@ -844,6 +1080,11 @@ private:
                 }
                 const double rebound = rs.restitution * bestSpeed;
                 rs.restingContact = press > 0 && rebound * rebound / (2.0 * press) <= toi_.tolerance;
+            }
+            if (bodies_[bi].chain || bodies_[bj].chain) {
+                resolveChainImpact(bi, bj, best, rs, t, tie);
+                if (result_.stop == StopReason::Stalled) return;
+                continue;
             }
             if (!(plainCarrier(bi) && plainCarrier(bj))) {
                 const Body before1 = bodies_[bi], before2 = bodies_[bj];
@@ -1017,6 +1258,9 @@ private:
     std::vector<int> plainBody_;
     std::vector<Blow> blows_;  // by time, stable
     std::vector<std::optional<CornerPivot>> cornerPivot_;  // per carrier: rolling over a corner
+    std::vector<ChainLink> chains_;
+    std::vector<int> chainOf_;  // per carrier: its chain, or -1 (empty without chains)
+    Vec2 chainGravity_ = Vec2::Zero();
     size_t nextBlow_ = 0;
 };
 
