@@ -6,6 +6,7 @@
 
 #include "find_report.hpp"
 #include "body_data.hpp"
+#include "chain_balance.hpp"
 #include "format.hpp"
 #include "solution_steps.hpp"
 
@@ -554,12 +555,14 @@ private:
             if (c.sides[size_t(i)].welded() || c.sides[size_t(i)].pin)
                 massProperties(c.sides[size_t(i)], "Body " + std::to_string(i + 1));
         if (c.stick) return sticking(c, tag);
+        chainDescription(c, tag);
         if (c.models.rotation) arms(c, tag);
         components(c, tag);
         if (c.localFrame) localFrame(c, tag);
         pinnedMethod(c, tag);
         impulse(c, tag);
         after(c, tag);
+        chain(c, tag);
         for (const SideTrace& t : c.sides)
             if (t.pin) {
                 doc_.heading(tag + "The pin's reaction", 3);
@@ -567,6 +570,64 @@ private:
             }
         if (c.localFrame) agree(c, tag);
         audit(c, tag);
+    }
+
+    // A side on a hinged chain: its bodies and pins, as the worked solution lists them.
+    void chainDescription(const CollisionRecord& c, const std::string& tag) {
+        for (int i = 0; i < 2; ++i) {
+            const auto& ch = c.sides[size_t(i)].chain;
+            if (!ch) continue;
+            doc_.heading(tag + "The hinged chain", 3);
+            doc_.paragraph(line().t("Body " + std::to_string(i + 1) + " (" + name(i == 0 ? c.body1 : c.body2) + ") is one of " +
+                                    std::to_string(ch->members.size()) +
+                                    " bodies joined by frictionless pins, which move together:"));
+            std::vector<std::string> rows;
+            for (const ChainMemberTrace& m : ch->members)
+                rows.push_back("\\text{" + name(m.body) + "}: &\\quad m = " + tn(m.mass) + unit("kg") + ",\\quad I = " +
+                               tn(m.inertia) + unit("kg m^2") + ",\\quad c = " + row(m.centre) + unit("m"));
+            doc_.equation(aligned(rows));
+            for (const HingeTrace& h : ch->hinges)
+                doc_.paragraph(h.body2 < 0 ? line().t(capitalised(name(h.body1)) + " turns on a fixed pin at ").m(row(h.point) + unit("m")).t(".")
+                                           : line().t(capitalised(name(h.body1)) + " and " + name(h.body2) + " are hinged at ")
+                                                 .m(row(h.point) + unit("m"))
+                                                 .t("."));
+            doc_.paragraph(line().t("The unknowns: each body's velocity and spin after, and each pin's reaction impulse; "
+                                    "each pin keeps its two bodies' points together."));
+        }
+    }
+
+    // A side on a hinged chain: the pins' reactions, then each body's impulse-momentum equations
+    // with the recorded numbers (the impulses on it and their moments about its centre).
+    void chain(const CollisionRecord& c, const std::string& tag) {
+        for (int side = 0; side < 2; ++side) {
+            const auto& ch = c.sides[size_t(side)].chain;
+            if (!ch || c.pointCount != 1) continue;
+            const PointTrace& pt = c.points[0];
+            const Vec2 J = (side == 0 ? 1.0 : -1.0) * (pt.j * c.normal + pt.jt * c.tangent);
+            doc_.heading(tag + "The hinged chain: impulse and momentum for each body", 3);
+            doc_.paragraph(line().t("Each pin's reaction impulse, on the first body named (the second takes the opposite):"));
+            std::vector<std::string> rows;
+            for (const HingeTrace& h : ch->hinges)
+                rows.push_back("J_{\\text{" + std::string(h.body2 < 0 ? "pin" : "hinge") + "}} &= " + col(h.impulse) + kNs +
+                               "\\quad\\text{(" + (h.body2 < 0 ? "fixed pin on " + name(h.body1)
+                                                                  : name(h.body1) + " from " + name(h.body2)) +
+                               " at }" + row(h.point) + unit("m") + "\\text{)}");
+            doc_.equation(aligned(rows));
+            for (size_t m = 0; m < ch->members.size(); ++m) {
+                const ChainMemberTrace& mt = ch->members[m];
+                const MemberBalance bal = memberBalance(*ch, m, pt.point, J);
+                std::string terms, moments;
+                for (size_t k = 0; k < bal.terms.size(); ++k) {
+                    terms += (k ? " + " : "") + col(bal.terms[k].impulse);
+                    moments += (k ? " + " : "") + col(bal.terms[k].arm) + " \\times " + col(bal.terms[k].impulse);
+                }
+                doc_.paragraph(line().t(capitalised(name(mt.body)) + ":"));
+                doc_.equation(aligned({"m\\,(v_+ - v_-) &= " + terms + " = " + col(bal.sum) + kNs + ",\\quad v_+ = " +
+                                           col(mt.after.velocity) + kMs,
+                                       "I\\,(\\omega_+ - \\omega_-) &= " + moments + " = " + tn(bal.moment) + unit("N m s") +
+                                           ",\\quad \\omega_+ = " + tn(mt.after.angularVelocity) + kRad}));
+            }
+        }
     }
 
     void instant(const CollisionRecord& c, size_t k, const std::string& tag) {
@@ -761,9 +822,25 @@ private:
                       tn(pt.numerator) + kMs);
         doc_.paragraph(
             line().t("The denominator, term by term (a static body's terms are 0: infinite mass and inertia):"));
-        std::vector<std::string> rows = {"\\frac{1}{m_1} &= " + tn(pt.invMass1) + unit("kg^{-1}") +
-                                         ",\\qquad \\frac{1}{m_2} = " + tn(pt.invMass2) + unit("kg^{-1}")};
-        if (rot) {
+        const bool chained = c.sides[0].chain || c.sides[1].chain;
+        std::vector<std::string> rows;
+        if (chained) {
+            // A side on a hinged chain is one term: the chain's inverse mass along n at the contact.
+            for (int k = 0; k < 2; ++k) {
+                const std::string i = std::to_string(k + 1);
+                const double inv = k == 0 ? pt.invMass1 : pt.invMass2, ang = k == 0 ? pt.angular1 : pt.angular2;
+                if (const auto& ch = c.sides[size_t(k)].chain)
+                    rows.push_back("n \\cdot K_" + i + " n &= " + tn(inv) + unit("kg^{-1}") +
+                                   "\\quad\\text{(the hinged chain's inverse mass at the contact)}");
+                else
+                    rows.push_back("\\frac{1}{m_" + i + "} + \\frac{(r_" + i + " \\times n)^2}{I_" + i + "} &= " + tn(inv) +
+                                   " + " + tn(ang) + unit("kg^{-1}"));
+            }
+        } else {
+            rows.push_back("\\frac{1}{m_1} &= " + tn(pt.invMass1) + unit("kg^{-1}") + ",\\qquad \\frac{1}{m_2} = " +
+                           tn(pt.invMass2) + unit("kg^{-1}"));
+        }
+        if (rot && !chained) {
             const auto term = [&](int k, const Body& b, double value) {
                 const std::string i = std::to_string(k);
                 const bool pin = bool(c.sides[size_t(k - 1)].pin);
@@ -952,14 +1029,18 @@ private:
         const Body& b2 = lesson_.bodies[size_t(c.body2)];
         const PointTrace& pt = c.points[0];
         std::vector<std::string> rows;
-        if (c.sides[0].pin || c.sides[1].pin || c.sides[0].welded() || c.sides[1].welded()) {
+        if (c.sides[0].pin || c.sides[1].pin || c.sides[0].welded() || c.sides[1].welded() || c.sides[0].chain ||
+            c.sides[1].chain) {
             for (int k = 0; k < 2; ++k) {
                 const std::string i = std::to_string(k + 1), sign = k == 0 ? " + " : " - ";
                 const SideTrace& t = c.sides[size_t(k)];
                 const BodyState& a = c.after[size_t(k)];
                 const Vec2& r = k == 0 ? pt.r1 : pt.r2;
                 if ((k == 0 ? b1 : b2).isStatic) rows.push_back("v_{" + i + "+} &= 0 \\quad\\text{(static)}");
-                else if (t.pin) {
+                else if (t.chain) {
+                    rows.push_back("v_{" + i + "+} &= " + col(a.velocity) + kMs + ",\\quad \\omega_{" + i + "+} = " +
+                                   tn(a.angularVelocity) + kRad + "\\quad\\text{(the whole chain moves: below)}");
+                } else if (t.pin) {
                     rows.push_back("\\omega_{" + i + "+} &= \\omega_{" + i + "-}" + sign + "I_O^{-1}\\,(r_" + i +
                                    " \\times j\\,n) = " + tn(c.before[size_t(k)].angularVelocity) + sign + "\\frac{1}{" +
                                    tn(t.pinInertia) + "}\\, " + col(r) + " \\times " + tp(c.impulse) + col(c.normal) +

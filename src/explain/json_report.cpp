@@ -110,10 +110,36 @@ json side(const Lesson& lesson, const SideTrace& s) {
         parts.push_back({{"name", lesson.names[p.body]}, {"mass", p.mass}, {"inertia", p.inertia}, {"centre", pair(p.centre)}});
     json j = {{"bodies", parts}, {"mass", s.mass}, {"centre", pair(s.centre)}, {"inertia", s.inertia}};
     if (s.pin) j["pin"] = pair(*s.pin), j["pin_inertia"] = s.pinInertia, j["pin_impulse"] = pair(s.pinImpulse);
+    if (s.chain) {
+        // A hinged chain: every member before and after, every pin's reaction, K at the contact.
+        const ChainTrace& c = *s.chain;
+        json members = json::array(), hinges = json::array();
+        for (const ChainMemberTrace& m : c.members)
+            members.push_back({{"name", lesson.names[m.body]},
+                               {"velocity_before", pair(m.before.velocity)},
+                               {"angular_velocity_before", m.before.angularVelocity},
+                               {"velocity_after", pair(m.after.velocity)},
+                               {"angular_velocity_after", m.after.angularVelocity},
+                               {"impulse", pair(m.impulse)},
+                               {"angular_impulse", m.angularImpulse}});
+        for (const HingeTrace& h : c.hinges)
+            hinges.push_back({{"joint", h.joint + 1},
+                              {"body1", lesson.names[h.body1]},
+                              {"body2", h.body2 < 0 ? json(nullptr) : json(lesson.names[h.body2])},
+                              {"point", pair(h.point)},
+                              {"impulse", pair(h.impulse)}});
+        j["chain"] = {{"members", members},
+                      {"pins", hinges},
+                      {"struck", lesson.names[c.members.at(size_t(c.struck)).body]},
+                      {"inverse_mass", {{c.inverseMass[0][0], c.inverseMass[0][1]}, {c.inverseMass[1][0], c.inverseMass[1][1]}}},
+                      {"normal_inverse_mass", c.normalInverseMass},
+                      {"angular_momentum_before", c.angularMomentumBefore},
+                      {"angular_momentum_after", c.angularMomentumAfter}};
+    }
     return j;
 }
 
-bool plainSide(const SideTrace& s) { return s.parts.size() <= 1 && !s.pin; }
+bool plainSide(const SideTrace& s) { return s.parts.size() <= 1 && !s.pin && !s.chain; }
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "body_data.hpp"
+#include "chain_balance.hpp"
 #include "format.hpp"
 
 namespace impulse {
@@ -140,8 +141,9 @@ private:
             if (j.type == JointType::Weld)
                 s.lines.push_back("  weld: " + name(j.body1) + " and " + jointName(j.body2) + " move as one rigid body");
             else if (j.type == JointType::Pin)
-                s.lines.push_back("  pin: " + name(j.body1) + " turns about a frictionless pin at " + vec(j.at, "m") +
-                                  (j.body2 == kWorld ? "" : ", joined to " + name(j.body2)));
+                s.lines.push_back(j.body2 == kWorld ? "  pin: " + name(j.body1) + " turns about a frictionless pin at " + vec(j.at, "m")
+                                                    : "  hinge: " + name(j.body1) + " and " + name(j.body2) +
+                                                          " are joined by a frictionless pin at " + vec(j.at, "m"));
             else
                 s.lines.push_back("  rope: " + name(j.body1) + " tied at " + vec(j.at, "m") + " to " +
                                   (j.body2 == kWorld ? "the fixed anchor " : name(j.body2) + " at ") + vec(j.anchor, "m") +
@@ -475,6 +477,75 @@ private:
                           num(La[0] + La[1] + La[2], "kg m^2/s") + ";  (vp1+ - vp2+) . n = " + num(pt.vnAfter, "m/s"));
     }
 
+    // A side on a hinged chain: its members and pins, as the lesson joins them.
+    void chainDescription(const CollisionRecord& c, const std::string& tag) {
+        for (int i = 0; i < 2; ++i) {
+            const auto& ch = c.sides[size_t(i)].chain;
+            if (!ch) continue;
+            SolutionStep& s = step(tag + "the hinged chain");
+            s.lines.push_back("Body " + std::to_string(i + 1) + " (" + name(i == 0 ? c.body1 : c.body2) +
+                              ") is one of " + std::to_string(ch->members.size()) +
+                              " bodies joined by frictionless pins, which move together:");
+            for (const ChainMemberTrace& m : ch->members)
+                s.lines.push_back("  " + name(m.body) + ": m = " + num(m.mass, "kg") + ", I = " + num(m.inertia, "kg m^2") +
+                                  " about its centre " + vec(m.centre, "m"));
+            for (const HingeTrace& h : ch->hinges)
+                s.lines.push_back(h.body2 < 0 ? "  " + name(h.body1) + " turns on a fixed pin at " + vec(h.point, "m")
+                                              : "  " + name(h.body1) + " and " + name(h.body2) + " are hinged at " +
+                                                    vec(h.point, "m"));
+            s.lines.push_back("Unknowns: each body's velocity and spin after, and each pin's reaction impulse; each pin "
+                              "keeps its two bodies' points together.");
+        }
+    }
+
+    // The chain's impulse-momentum equations, one pair per member, with the recorded numbers:
+    // m (v+ - v-) = the impulses it receives, I (w+ - w-) = their moments about its centre; and
+    // at every hinge both bodies' points move alike.
+    void chainMethod(const CollisionRecord& c, const std::string& tag) {
+        for (int i = 0; i < 2; ++i) {
+            const auto& ch = c.sides[size_t(i)].chain;
+            if (!ch) continue;
+            const PointTrace& pt = c.points[0];
+            const Vec2 J = (i == 0 ? 1.0 : -1.0) * (pt.j * c.normal + pt.jt * c.tangent);  // on this side
+            SolutionStep& s = step(tag + "the hinged chain: impulse and momentum for each body");
+            s.lines.push_back("The pins' reaction impulses (on the first body named; the second takes the opposite):");
+            for (const HingeTrace& h : ch->hinges)
+                s.lines.push_back("  " + (h.body2 < 0 ? "fixed pin at " + vec(h.point, "m") + " on " + name(h.body1)
+                                                      : "hinge at " + vec(h.point, "m") + " on " + name(h.body1)) +
+                                  ": " + vec(h.impulse, "N s"));
+            for (size_t m = 0; m < ch->members.size(); ++m) {
+                const ChainMemberTrace& mt = ch->members[m];
+                const MemberBalance bal = memberBalance(*ch, m, pt.point, J);
+                std::string terms, moments;
+                for (size_t k = 0; k < bal.terms.size(); ++k) {
+                    terms += (k ? " + " : "") + vec(bal.terms[k].impulse);
+                    moments += (k ? " + " : "") + vec(bal.terms[k].arm) + " x " + vec(bal.terms[k].impulse);
+                }
+                s.lines.push_back(name(mt.body) + ":");
+                s.lines.push_back("  m (v+ - v-) = " + terms + " = " + vec(bal.sum, "N s") + "  =>  v+ = " +
+                                  vec(mt.after.velocity, "m/s"));
+                s.lines.push_back("  I (w+ - w-) = " + moments + " = " + num(bal.moment, "N m s") + "  =>  w+ = " +
+                                  num(mt.after.angularVelocity, "rad/s"));
+            }
+            for (const HingeTrace& h : ch->hinges) {
+                // Each side's material point at the pin, after: v+ + w+ z x (pin - c).
+                const auto pointAfter = [&](int body) {
+                    for (const ChainMemberTrace& mt : ch->members)
+                        if (mt.body == body) return Vec2(mt.after.velocity + cross(mt.after.angularVelocity, h.point - mt.centre));
+                    return Vec2(Vec2::Zero());
+                };
+                s.lines.push_back("Check at " + vec(h.point, "m") + ": " + name(h.body1) + "'s point moves at " +
+                                  vec(pointAfter(h.body1), "m/s") + ", " +
+                                  (h.body2 < 0 ? std::string("the fixed pin's at (0, 0) m/s")
+                                               : name(h.body2) + "'s at " + vec(pointAfter(h.body2), "m/s")));
+            }
+            s.lines.push_back("The chain's angular momentum about " +
+                              (ch->worldPin ? "the fixed pin " + vec(*ch->worldPin, "m") : "the contact point " + vec(pt.point, "m")) +
+                              ": " + num(ch->angularMomentumBefore) + " before, " + num(ch->angularMomentumAfter) +
+                              " kg m^2/s after (changed by the contact impulse's moment only).");
+        }
+    }
+
     void pinReaction(const CollisionRecord& c, const std::string& tag) {
         for (int k = 0; k < 2; ++k) {
             const SideTrace& t = c.sides[size_t(k)];
@@ -542,12 +613,14 @@ private:
             sticking(c, tag);
             return;
         }
+        chainDescription(c, tag);
         if (rot) arms(c, tag);
         components(c, tag);
         pinnedMethod(c, tag);
         if (c.localFrame) localFrame(c, tag);
         impulse(c, tag);
         after(c, tag);
+        chainMethod(c, tag);
         pinReaction(c, tag);
         if (c.localFrame) {
             SolutionStep& s = step(tag + "both methods agree");
@@ -633,17 +706,44 @@ private:
                                   " = 0 (the pin takes up the linear part), r" + std::to_string(i + 1) +
                                   " from the pin and I_O in place of I: the effective mass at the contact is "
                                   "1/m_eff = 1/m_other + (r x n)^2 / I_O (+ the other's own turning term).");
+        for (int i = 0; i < 2; ++i)
+            if (const auto& ch = c.sides[size_t(i)].chain) {
+                const std::string n = std::to_string(i + 1);
+                s.lines.push_back("Body " + n + " is held by its hinges: in place of 1/m" + n + " + [(I" + n + "^-1 (r" + n +
+                                  " x n)) x r" + n + "] . n the formula takes the chain's inverse mass along n at the "
+                                  "contact, n . K" + n + " n, where K" + n + " (the contact point's velocity change per "
+                                  "unit impulse, with every member's momentum and the hinges' reactions) is");
+                s.lines.push_back("  K" + n + " = [" + num(ch->inverseMass[0][0]) + "  " + num(ch->inverseMass[0][1]) + "; " +
+                                  num(ch->inverseMass[1][0]) + "  " + num(ch->inverseMass[1][1]) + "] 1/kg,  n . K" + n +
+                                  " n = " + num(ch->normalInverseMass, "1/kg"));
+            }
         for (int k = 0; k < c.pointCount; ++k) {
             const PointTrace& pt = c.points[k];
             if (c.pointCount == 2) s.lines.push_back("Point " + std::to_string(k + 1) + ", on its own:");
             s.lines.push_back("  numerator   -(1 + " + num(c.restitution) + ") x " + num(pt.vn) + " = " +
                               num(pt.numerator, "m/s"));
-            std::string den = "  denominator 1/m1 + 1/m2";
-            if (rot) den += " + [(I1^-1 (r1 x n)) x r1] . n + [(I2^-1 (r2 x n)) x r2] . n";
-            s.lines.push_back(den);
-            std::string terms = "            = " + num(pt.invMass1) + " + " + num(pt.invMass2);
-            if (rot) terms += " + " + num(pt.angular1) + " + " + num(pt.angular2);
-            s.lines.push_back(terms + " = " + num(pt.invMass1 + pt.invMass2 + pt.angular1 + pt.angular2, "1/kg"));
+            const bool chain1 = bool(c.sides[0].chain), chain2 = bool(c.sides[1].chain);
+            if (chain1 || chain2) {
+                // A chain's side is one term, n . K n (recorded in invMass, its angular term 0).
+                const auto term = [&](int i) {
+                    const std::string n = std::to_string(i + 1);
+                    const bool ch = bool(c.sides[size_t(i)].chain);
+                    return std::pair<std::string, std::string>{
+                        ch ? "n . K" + n + " n" : "1/m" + n + " + [(I" + n + "^-1 (r" + n + " x n)) x r" + n + "] . n",
+                        ch ? num(i == 0 ? pt.invMass1 : pt.invMass2)
+                           : num(i == 0 ? pt.invMass1 : pt.invMass2) + " + " + num(i == 0 ? pt.angular1 : pt.angular2)};
+                };
+                s.lines.push_back("  denominator " + term(0).first + " + " + term(1).first);
+                s.lines.push_back("            = " + term(0).second + " + " + term(1).second + " = " +
+                                  num(pt.invMass1 + pt.invMass2 + pt.angular1 + pt.angular2, "1/kg"));
+            } else {
+                std::string den = "  denominator 1/m1 + 1/m2";
+                if (rot) den += " + [(I1^-1 (r1 x n)) x r1] . n + [(I2^-1 (r2 x n)) x r2] . n";
+                s.lines.push_back(den);
+                std::string terms = "            = " + num(pt.invMass1) + " + " + num(pt.invMass2);
+                if (rot) terms += " + " + num(pt.angular1) + " + " + num(pt.angular2);
+                s.lines.push_back(terms + " = " + num(pt.invMass1 + pt.invMass2 + pt.angular1 + pt.angular2, "1/kg"));
+            }
             if (c.pointCount == 1 && !c.friction)
                 s.lines.push_back("  j = " + num(pt.numerator) + " / " + num(pt.denominator) + " = " + num(pt.j, "N s"));
             else if (c.pointCount == 1)
@@ -695,7 +795,10 @@ private:
             const SideTrace& t = c.sides[size_t(i)];
             const BodyState& a = c.after[size_t(i)];
             if ((i == 0 ? b1 : b2).isStatic) s.lines.push_back("v" + n + "+ = v" + n + "- = (0, 0) m/s (static)");
-            else if (t.pin) {
+            else if (t.chain) {
+                s.lines.push_back("v" + n + "+ = " + vec(a.velocity, "m/s") + ", w" + n + "+ = " +
+                                  num(a.angularVelocity, "rad/s") + "   (" + J + " moves the whole chain: see below)");
+            } else if (t.pin) {
                 s.lines.push_back("w" + n + "+ = w" + n + "-" + sign + "I_O^-1 (r" + n + " x " + J + ") = " +
                                   num(a.angularVelocity, "rad/s") + "   (about the pin)");
                 s.lines.push_back("v" + n + "+ = w" + n + "+ z x (C - O) = " + vec(a.velocity, "m/s"));
@@ -722,7 +825,8 @@ private:
 
     void audit(const CollisionRecord& c, const std::string& tag) {
         const ConservationAudit& a = c.audit;
-        const bool pinned = c.sides[0].pin || c.sides[1].pin;
+        const auto chainPinned = [](const SideTrace& t) { return t.chain && t.chain->worldPin; };
+        const bool pinned = c.sides[0].pin || c.sides[1].pin || chainPinned(c.sides[0]) || chainPinned(c.sides[1]);
         SolutionStep& s = step(tag + "conservation check");
         if (a.externalImpulse == Vec2::Zero()) {
             s.lines.push_back("Momentum      before " + vec(a.momentumBefore) + ", after " + vec(a.momentumAfter) +
