@@ -923,7 +923,7 @@ TEST_CASE("cli: a stepped solution lists its impacts: who, when, the impulse and
     CHECK(r.out.find("just after: velocity (2, 0) m/s") != std::string::npos);
     CHECK(r.out.find("just after: velocity (0, 0) m/s") != std::string::npos);
     // A hinged chain: the rod not in the contact is shown at the end of the step that met it.
-    const RunResult chain = runImpulse({"solve", "double-pendulum-struck"});
+    const RunResult chain = runImpulse({"solve", "double-pendulum-struck", "--mode", "stepped"});
     REQUIRE(chain.code == 0);
     CHECK(chain.out.find("upper rod (jointed), at the step's end") != std::string::npos);
 }
@@ -948,25 +948,26 @@ TEST_CASE("cli: auto runs the exact solver where it can, and the stepped one for
     CHECK(forced.err.find("resting on moving bodies") != std::string::npos);
 }
 
-TEST_CASE("cli: auto runs a hinged chain with the stepped solver and says why, and exact refuses it, located") {
-    // A double pendulum: the second pin joins two rods, which the exact solver does not model.
+TEST_CASE("cli: a hinged chain runs exactly, and a blow on one goes to the stepped solver, which exact refuses, located") {
     const std::string lesson = std::string(IMPULSE_TEST_DATA_DIR) + "/hinged-rods.toml";
     const RunResult r = runImpulse({"solve", lesson, "--json"});
     REQUIRE(r.code == 0);
-    const nlohmann::json doc = nlohmann::json::parse(r.out);
-    CHECK(doc["solver"]["mode"] == "stepped");
-    CHECK(doc["solver"]["reason"].get<std::string>().find("joint 2 pins two bodies to each other") != std::string::npos);
-    const RunResult text = runImpulse({"solve", lesson});
-    CHECK(text.out.find("time-stepped solver") != std::string::npos);
-    CHECK(text.out.find("(a hinged chain)") != std::string::npos);
+    CHECK(nlohmann::json::parse(r.out)["solver"]["mode"] == "exact");
     // The same bits in another process.
     const RunResult hash1 = runImpulse({"solve", lesson, "--state-hash"}), hash2 = runImpulse({"solve", lesson, "--state-hash"});
     CHECK(hash1.code == 0);
     CHECK(hash1.out == hash2.out);
-    const RunResult exact = runImpulse({"solve", lesson, "--mode", "exact"});
+
+    const std::string struck = std::string(IMPULSE_TEST_DATA_DIR) + "/hinged-rods-blow.toml";
+    const RunResult s = runImpulse({"solve", struck, "--json"});
+    REQUIRE(s.code == 0);
+    const nlohmann::json doc = nlohmann::json::parse(s.out);
+    CHECK(doc["solver"]["mode"] == "stepped");
+    CHECK(doc["solver"]["reason"].get<std::string>().find("blow 1 strikes a body of a hinged chain") != std::string::npos);
+    const RunResult exact = runImpulse({"solve", struck, "--mode", "exact"});
     CHECK(exact.code == 1);
-    // Located at the second [[joint]] header (line 28).
-    CHECK(exact.err.find(lesson + ":28:1: error: joint[2]: the exact solver cannot solve this lesson") != std::string::npos);
+    // Located at the second [[joint]] header (line 28), the hinge.
+    CHECK(exact.err.find(struck + ":28:1: error: joint[2]: the exact solver cannot solve this lesson") != std::string::npos);
 }
 
 TEST_CASE("cli: solver flags are checked") {

@@ -53,7 +53,7 @@ const std::map<std::string, std::string> kStoredHashes = {
     {"centre-of-percussion.toml", "05e08758fac6bade"},
     {"cue-ball-forward-english.toml", "d433506d803b80f3"},
     {"cue-ball-rolls-at-once.toml", "0c7e4c66dac53ea8"},
-    {"double-pendulum-struck.toml", "0a1511d622c748e0"},
+    {"double-pendulum-struck.toml", "7dc5d303f1216a33"},
     {"dumbbell-struck.toml", "15fa921af0ec8686"},
     {"head-on-elastic-equal.toml", "bbe3904d3400591c"},
     {"head-on-elastic.toml", "4ff97aa90625318a"},

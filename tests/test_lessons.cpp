@@ -302,26 +302,40 @@ int lineStarting(const std::string& path, const std::string& prefix, int n) {
 }
 }  // namespace
 
-TEST_CASE("lesson: auto hands a hinged chain to the stepped solver, naming the joint, and exact refuses it") {
+TEST_CASE("lesson: a hinged chain runs on the exact solver, its hinge held and its energy kept") {
     const Lesson lesson = loadLesson(kHingedRods);
     const LessonSolution auto_ = solveLessonWith(lesson);
-    CHECK(auto_.stepped);
-    CHECK(auto_.reason.find("auto: joint 2 pins two bodies to each other") != std::string::npos);
-    // The rods swing about the pin: the upper rod's far end is still 1 m from it (to the
-    // joints' sag), the hinge holds.
+    CHECK_FALSE(auto_.stepped);
+    // The upper rod's far end stays 1 m from the pin and on the lower rod's near end (to
+    // round-off, where the soft joints of the stepped solver sag), and the energy released
+    // from rest is all kinetic: T = -V (potential from the start).
     const std::vector<Body>& end = auto_.result.keyframes.back().bodies;
-    CHECK(end[0].toWorld(Vec2(0.5, 0)).norm() == doctest::Approx(1.0).epsilon(0.01));
-    CHECK((end[0].toWorld(Vec2(0.5, 0)) - end[1].toWorld(Vec2(-0.5, 0))).norm() < 0.01);
+    CHECK(end[0].toWorld(Vec2(0.5, 0)).norm() == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK((end[0].toWorld(Vec2(0.5, 0)) - end[1].toWorld(Vec2(-0.5, 0))).norm() < 1e-12);
+    double T = 0, V = 0;
+    for (int i = 0; i < 2; ++i) {
+        T += 0.5 * end[i].mass * end[i].velocity.squaredNorm() + 0.5 * end[i].inertia * end[i].angularVelocity * end[i].angularVelocity;
+        V += end[i].mass * 9.81 * (end[i].position.y() - lesson.bodies[i].position.y());
+    }
+    CHECK(T > 1.0);
+    CHECK(T + V == doctest::Approx(0.0).scale(T).epsilon(1e-8));
+}
 
+TEST_CASE("lesson: auto hands a blow on a hinged chain to the stepped solver, and exact refuses it, located") {
+    const std::string path = std::string(IMPULSE_TEST_DATA_DIR) + "/hinged-rods-blow.toml";
+    const Lesson lesson = loadLesson(path);
+    const LessonSolution auto_ = solveLessonWith(lesson);
+    CHECK(auto_.stepped);
+    CHECK(auto_.reason.find("auto: blow 1 strikes a body of a hinged chain") != std::string::npos);
     Lesson exact = lesson;
     exact.solver.mode = "exact";
     try {
         solveLessonWith(exact);
-        FAIL("the exact solver accepted a hinged chain");
+        FAIL("the exact solver accepted a blow on a hinged chain");
     } catch (const LessonError& e) {
-        CHECK(e.key() == "joint[2]");
-        CHECK(e.where().line == lineStarting(kHingedRods, "[[joint]]", 2));
-        CHECK(e.message().find("pins two bodies to each other") != std::string::npos);
+        CHECK(e.key() == "joint[2]");  // the hinge that makes the struck body a chain's
+        CHECK(e.where().line == lineStarting(path, "[[joint]]", 2));
+        CHECK(e.message().find("blow 1 strikes a body of a hinged chain") != std::string::npos);
         CHECK(e.message().find("--mode auto") != std::string::npos);
     }
     Lesson noDuration = lesson;

@@ -202,7 +202,9 @@ position = [1.5, 1.2]
     for (double t : {0.0, 0.6, 1.0}) {
         CAPTURE(t);
         const Image img = paintFrame(l, r, s, t);
-        const Vec2 hinge = Vec2(0.5, 0.2) * t + rotate(Vec2(0.5, 0.0), 1.0 * t);
+        // The hinge is the rod's point (0.5, 0) in its own frame (the exact solver moves the rod
+        // and the ball as a hinged chain).
+        const Vec2 hinge = stateAt(r, t)[0].toWorld(Vec2(0.5, 0.0));
         const Vec2 H = cam.toPixel(hinge);
         for (double a = 0; a < 2 * M_PI - 1e-9; a += M_PI / 4) {
             const Vec2 q = H + 6 * Vec2(std::cos(a), std::sin(a));

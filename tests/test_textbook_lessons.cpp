@@ -19,6 +19,7 @@
 #include "lesson/inverse_question.hpp"
 #include "lesson/lesson.hpp"
 #include "physics/exact_support.hpp"
+#include "physics/stepped_world.hpp"
 #include "test_support.hpp"
 
 using namespace impulse;
@@ -345,18 +346,35 @@ TEST_CASE("textbook: a ballistic pendulum, the bullet's speed from the rise (Cut
 TEST_CASE("textbook: a ball strikes a double pendulum (closed form: -30/29 and 180/29 rad/s)") {
     Lesson lesson;
     const SimulationResult r = solveFile("double-pendulum-struck.toml", lesson);
-    // A hinge between two bodies is the stepped solver's (the exact one refuses it and says why),
-    // at the lesson's 240 Hz: the impact over one step, within 0.2 % of the closed form.
-    REQUIRE(exactSolverLimit(lesson.bodies, lesson.settings).has_value());
+    // The exact solver moves the hinged chain (hinged_chain.hpp): the closed form to round-off.
+    REQUIRE_FALSE(exactSolverLimit(lesson.bodies, lesson.settings).has_value());
     const CollisionRecord& c = impactBetween(lesson, r, "ball", "lower rod");
-    const double tol = 2e-3;
-    CHECK_NEAR(std::abs(c.impulse), 50.0 / 29.0, tol * 50.0 / 29.0);
-    CHECK_NEAR(after(lesson, c, "ball").velocity.x(), 16.0 / 29.0, tol * 4.0);
-    CHECK_NEAR(after(lesson, c, "lower rod").angularVelocity, 180.0 / 29.0, tol * 180.0 / 29.0);
-    // The upper rod is not in the contact: its spin at the end of the step that met the impact.
-    const auto k = std::find_if(r.keyframes.begin(), r.keyframes.end(), [&](const Keyframe& f) { return f.time > c.time; });
-    REQUIRE(k != r.keyframes.end());
-    CHECK_NEAR(k->bodies.at(bodyIndex(lesson, "upper rod")).angularVelocity, -30.0 / 29.0, tol * 30.0 / 29.0);
+    const double tol = 1e-12;
+    CHECK_NEAR(std::abs(c.impulse), 50.0 / 29.0, tol);
+    CHECK_NEAR(after(lesson, c, "ball").velocity.x(), 16.0 / 29.0, tol);
+    CHECK_NEAR(after(lesson, c, "lower rod").angularVelocity, 180.0 / 29.0, tol);
+    const int rodSide = c.body1 == bodyIndex(lesson, "lower rod") ? 0 : 1;
+    REQUIRE(c.sides[size_t(rodSide)].chain.has_value());
+    const ChainTrace& ch = *c.sides[size_t(rodSide)].chain;
+    CHECK_NEAR(ch.normalInverseMass, 2.64, tol);  // k = [l, d] M^-1 [l, d]
+    for (const ChainMemberTrace& m : ch.members)
+        if (m.body == bodyIndex(lesson, "upper rod")) CHECK_NEAR(m.after.angularVelocity, -30.0 / 29.0, tol);
+    // The hinge B passes X = 10/29 N s to the lower rod.
+    for (const HingeTrace& h : ch.hinges)
+        if (h.body2 >= 0) {
+            const double onLower = h.body1 == bodyIndex(lesson, "lower rod") ? h.impulse.x() : -h.impulse.x();
+            CHECK_NEAR(onLower, 10.0 / 29.0, 1e-10);
+        }
+    // The time-stepped solver, which the lesson's [solver]-less run no longer uses, still meets it
+    // within 0.2 % at 240 Hz.
+    SteppedSettings st;
+    st.rate = 240;
+    WorldSettings ws = lesson.settings;
+    ws.duration = 0.05;
+    const SimulationResult sr = simulateStepped(lesson.bodies, ws, st);
+    const CollisionRecord& sc = impactBetween(lesson, sr, "ball", "lower rod");
+    CHECK_NEAR(std::abs(sc.impulse), 50.0 / 29.0, 2e-3 * 50.0 / 29.0);
+    CHECK_NEAR(after(lesson, sc, "lower rod").angularVelocity, 180.0 / 29.0, 2e-3 * 180.0 / 29.0);
 }
 
 TEST_CASE("textbook: a bar moving sideways hits a wall with one end (16.714 rad/s, 7.714 ft/s)") {
