@@ -1215,3 +1215,26 @@ position = [3.0, 0.0]
     CHECK(message.find("\"wheel\" is a polygon of 12 vertices") != std::string::npos);
     CHECK(message.find("at most 8") != std::string::npos);
 }
+
+TEST_CASE("a ball strikes a double pendulum: Box2D's revolute joints and impulse's hinged chain both give 50/29") {
+    // Closed form (Lagrange's impulsive equations, in the lesson's comments): J = 50/29 N s, the
+    // rods turn at -30/29 and 180/29 rad/s, the ball leaves at 16/29 m/s. The bodies start
+    // touching and at rest but the ball, so Box2D meets the contact in its first step; its
+    // Gauss-Seidel coupling of the contact with two revolute joints converges with iterations
+    // (as on one pin, above): at 240 Hz and 8 iterations it reaches float (tolerance 1e-4).
+    const Lesson lesson = loadLesson(kDir + "/double-pendulum-struck.toml");
+    const SimulationResult r = solveLesson(lesson);
+    const CollisionRecord& c = r.collisions.at(0);
+    CHECK(std::abs(c.impulse) == doctest::Approx(50.0 / 29).epsilon(1e-12));
+    Box2DSettings s;
+    s.hz = 240;
+    Box2DScene box2d(lesson, s);
+    REQUIRE(box2d.runToFirstCollision(1, 2, 240));
+    const auto b = box2d.bodies();
+    std::printf("  double pendulum in Box2D: upper %.6f rad/s (-30/29 = %.6f), lower %.6f (180/29 = %.6f), ball %.6f m/s\n",
+                b[0].angularVelocity, -30.0 / 29, b[1].angularVelocity, 180.0 / 29, b[2].velocity.x());
+    CHECK(b[0].angularVelocity == doctest::Approx(-30.0 / 29).epsilon(1e-4));
+    CHECK(b[1].angularVelocity == doctest::Approx(180.0 / 29).epsilon(1e-4));
+    CHECK(b[2].velocity.x() == doctest::Approx(16.0 / 29).epsilon(1e-4));
+    CHECK(afterDifference(c, b) < 1e-3);
+}
