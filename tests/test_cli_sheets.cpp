@@ -208,3 +208,22 @@ TEST_CASE("sheet --help teaches several lessons, --answers, --fragment, --title,
                           "impulse sheet 7.1 7.2 head-on-inelastic", "NAME-answers"})
         CHECK_MESSAGE(has(r.out, w), "sheet --help lacks '" << w << "'");
 }
+
+TEST_CASE("sheet: two lessons of one file name from two folders keep their own figures (STEM and STEM-2)") {
+    Scratch s("sheet-same-stem");
+    fs::create_directories(s.dir / "a");
+    fs::create_directories(s.dir / "b");
+    fs::copy_file(std::string(IMPULSE_LESSONS_DIR) + "/7.1-oblique-balls.toml", s.dir / "a" / "ex.toml");
+    fs::copy_file(std::string(IMPULSE_LESSONS_DIR) + "/7.2-spinning-boxes.toml", s.dir / "b" / "ex.toml");
+    const RunResult r = impulse({"sheet", (s.dir / "a" / "ex.toml").string(), (s.dir / "b" / "ex.toml").string(), "--out",
+                                 (s.dir / "out").string()});
+    CAPTURE(r.err);
+    REQUIRE(r.code == 0);
+    const std::string md = fileText(s.dir / "out" / "sheet.md");
+    CHECK(has(md, "ex-question.svg"));
+    CHECK(has(md, "ex-2-question.svg"));
+    CHECK(fs::exists(s.dir / "out" / "ex-question.png"));
+    CHECK(fs::exists(s.dir / "out" / "ex-2-question.png"));
+    // Different scenes, so different pictures.
+    CHECK(fileText(s.dir / "out" / "ex-question.svg") != fileText(s.dir / "out" / "ex-2-question.svg"));
+}

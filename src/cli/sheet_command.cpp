@@ -1,5 +1,6 @@
 #include "sheet_command.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -47,7 +48,8 @@ CLI::App* addSheetCommand(CLI::App& app, SheetOptions& o) {
         "[sheet] figure_time, with the velocities and spins of that instant: what 'impulse render LESSON --still 0'\n"
         "draws) and, with the solution, STEM-impact (n, p and the impulses at the first impact). Each as a 1280x720\n"
         "PNG for slides and as the vector figure the sheet shows, cropped to the bodies for print: STEM-question.svg\n"
-        "in Markdown, STEM-question.pdf in LaTeX (pdflatex and graphicx: no other package or tool).\n"
+        "in Markdown, STEM-question.pdf in LaTeX (pdflatex and graphicx: no other package or tool). Two lessons\n"
+        "of one file name (from two folders) are STEM and STEM-2, in the order given.\n"
         "The solution has the steps of 'impulse solve' with the equations in LaTeX and the numbers substituted, and\n"
         "what a textbook adds: each velocity's angle to n and to +x, the angle between the paths, the kinetic\n"
         "energy before and after. The answer key lists each moving body's velocity and spin after each event (or\n"
@@ -118,11 +120,17 @@ struct Exercise {
     SheetDocument doc;
 };
 
-Exercise writeExercise(const std::string& arg, const SheetOptions& o, const std::string& argv0) {
+// stems: the figure names taken so far; two lessons of one file name (from two folders) get
+// STEM, STEM-2, ... so that one's figures do not overwrite the other's.
+Exercise writeExercise(const std::string& arg, const SheetOptions& o, const std::string& argv0,
+                       std::vector<std::string>& stems) {
     Exercise x;
     x.lesson = lessonAnswered(loadLessonArgument(arg, argv0), &x.find);
     x.result = solveLesson(x.lesson);
-    const std::string stem = fs::path(x.lesson.path).stem().string();
+    const std::string base = fs::path(x.lesson.path).stem().string();
+    std::string stem = base;
+    for (int k = 2; std::find(stems.begin(), stems.end(), stem) != stems.end(); ++k) stem = base + "-" + std::to_string(k);
+    stems.push_back(stem);
     SheetSettings ss;
     ss.solution = !o.noSolution;
     ss.find = x.find ? &*x.find : nullptr;
@@ -174,7 +182,8 @@ int runSheet(const SheetOptions& o, const std::string& argv0) {
     }
     try {
         std::vector<Exercise> exercises;
-        for (const std::string& arg : o.lessons) exercises.push_back(writeExercise(arg, o, argv0));
+        std::vector<std::string> stems;
+        for (const std::string& arg : o.lessons) exercises.push_back(writeExercise(arg, o, argv0, stems));
         const bool several = exercises.size() > 1;
         const std::string name = !o.name.empty() ? o.name
                                  : several      ? std::string("sheet")
