@@ -84,3 +84,30 @@ TEST_CASE("impulse export --html without KaTeX says which package to install") {
     CHECK(has(r.err, "apt-get install libjs-katex"));
     CHECK(!fs::exists(s / "7.1.html"));
 }
+
+TEST_CASE("impulse export --json: each solution step names its own record, a blow's too (Event 1, then Collision 2)") {
+    // A blow at t = 0.1 s, then the puck (2 m/s) meets the wall 0.4 m on, at t = 0.3 s.
+    Scratch s("export-records");
+    const RunResult r = impulse({"export", std::string(IMPULSE_TEST_DATA_DIR) + "/links/blow-then-wall.toml", "--json",
+                                 s / "page.json"});
+    REQUIRE(r.code == 0);
+    const nlohmann::json d = nlohmann::json::parse(fileText(s / "page.json"));
+    int blows = 0, collisions = 0;
+    for (const auto& step : d["solution"]["steps"]) {
+        const std::string title = step["title"];
+        CAPTURE(title);
+        if (title.rfind("Event 1:", 0) == 0) {
+            ++blows;
+            CHECK(step["record"] == 0);
+            CHECK(step["time"].get<double>() == doctest::Approx(0.1));
+        } else if (title.rfind("Collision 2:", 0) == 0) {
+            ++collisions;
+            CHECK(step["record"] == 1);
+            CHECK(step["time"].get<double>() == doctest::Approx(0.3));
+        } else {
+            CHECK(step["record"] == -1);  // the summary
+        }
+    }
+    CHECK(blows == 1);
+    CHECK(collisions >= 5);
+}

@@ -48,7 +48,11 @@ public:
         if (settings_.solution) {
             doc_.heading("Solution");
             if (settings_.find) inverseQuestion(*settings_.find);
-            for (size_t k = 0; k < result_.collisions.size(); ++k) collision(k);
+            for (size_t k = 0; k < result_.collisions.size(); ++k) {
+                doc_.currentRecord = int(k);
+                collision(k);
+            }
+            doc_.currentRecord = SheetBlock::kNoRecord;
             ropeEvents();
             if (result_.collisions.size() > 1) summary();
         }
@@ -829,7 +833,7 @@ private:
             for (int k = 0; k < 2; ++k) {
                 const std::string i = std::to_string(k + 1);
                 const double inv = k == 0 ? pt.invMass1 : pt.invMass2, ang = k == 0 ? pt.angular1 : pt.angular2;
-                if (const auto& ch = c.sides[size_t(k)].chain)
+                if (c.sides[size_t(k)].chain)
                     rows.push_back("n \\cdot K_" + i + " n &= " + tn(inv) + unit("kg^{-1}") +
                                    "\\quad\\text{(the hinged chain's inverse mass at the contact)}");
                 else

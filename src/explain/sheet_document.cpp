@@ -9,6 +9,7 @@ void SheetDocument::heading(const std::string& text, int level) {
     b.kind = SheetBlock::Kind::Heading;
     b.level = level;
     b.text = line().t(text);
+    b.record = currentRecord;
     blocks.push_back(b);
 }
 
@@ -16,6 +17,7 @@ void SheetDocument::paragraph(const SheetLine& text) {
     SheetBlock b;
     b.kind = SheetBlock::Kind::Paragraph;
     b.text = text;
+    b.record = currentRecord;
     blocks.push_back(b);
 }
 
@@ -23,6 +25,7 @@ void SheetDocument::equation(const std::string& latex) {
     SheetBlock b;
     b.kind = SheetBlock::Kind::Equation;
     b.latex = latex;
+    b.record = currentRecord;
     blocks.push_back(b);
 }
 
@@ -31,6 +34,7 @@ void SheetDocument::table(const std::vector<SheetLine>& header, const std::vecto
     b.kind = SheetBlock::Kind::Table;
     b.header = header;
     b.rows = rows;
+    b.record = currentRecord;
     blocks.push_back(b);
 }
 
@@ -39,6 +43,7 @@ void SheetDocument::figure(const std::string& file, const SheetLine& caption) {
     b.kind = SheetBlock::Kind::Figure;
     b.file = file;
     b.text = caption;
+    b.record = currentRecord;
     blocks.push_back(b);
 }
 

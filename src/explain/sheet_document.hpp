@@ -35,11 +35,17 @@ struct SheetBlock {
     std::vector<SheetLine> header;             // Table
     std::vector<std::vector<SheetLine>> rows;  // Table
     std::string file;                          // Figure: the image, relative to the sheet
+    // The record (index into the result's collisions) this block works out, or kNoRecord: a
+    // block of no instant (the question, the data, the inverse question's search, the summary).
+    static constexpr int kNoRecord = -1;
+    int record = kNoRecord;
 };
 
 struct SheetDocument {
     std::string title;
     std::vector<SheetBlock> blocks;
+    // Stamped on every block added: the writer sets it while it works out one record.
+    int currentRecord = SheetBlock::kNoRecord;
 
     void heading(const std::string& text, int level = 2);
     void paragraph(const SheetLine& text);

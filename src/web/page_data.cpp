@@ -162,10 +162,9 @@ std::string plain(const SheetLine& line) {
     return s;
 }
 
-// The sheet's solution (exercise_sheet.cpp) split at its subsection headings: one step each.
-// A heading "Collision K: ..." belongs to record K; with a single record, every step up to the
-// ropes and the summary belongs to it. `record` -1: a step of no instant (the inverse question's
-// search, the summary).
+// The sheet's solution (exercise_sheet.cpp) split at its subsection headings: one step each,
+// of the record its heading works out (SheetBlock::record). `record` -1: a step of no instant
+// (the inverse question's search, the ropes' events, the summary).
 json solutionJson(const Lesson& lesson, const SimulationResult& r, const FindAnswer* find) {
     SheetSettings ss;
     ss.find = find;
@@ -184,10 +183,7 @@ json solutionJson(const Lesson& lesson, const SimulationResult& r, const FindAns
         }
         if (b.kind == SheetBlock::Kind::Heading) {
             const std::string title = plain(b.text);
-            int record = -1;
-            if (title.rfind("Collision ", 0) == 0) record = std::atoi(title.c_str() + 10) - 1;
-            else if (r.collisions.size() == 1 && title != "The inverse question" && title != "The ropes: taut and slack")
-                record = 0;
+            const int record = b.record;
             json step = {{"title", title}, {"record", record}};
             step["time"] = record >= 0 && size_t(record) < r.collisions.size() ? json(r.collisions[size_t(record)].time)
                                                                               : json(nullptr);
