@@ -159,6 +159,9 @@ add_library(impulse_render STATIC
   src/render/hanging_rope.cpp
   src/render/impact_window.cpp
   src/render/plate_text.cpp
+  src/render/label_placer.cpp
+  src/render/coincident_arrows.cpp
+  src/render/readout_corner.cpp
   src/render/png_writer.cpp
   src/render/video_pipe.cpp
   src/render/render_job.cpp

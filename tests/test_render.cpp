@@ -939,6 +939,9 @@ TEST_CASE("the energy_plot inset draws kinetic energy up to the frame's time, fl
     // runs from t = 0 to the frame's time: about 4 times as long at 0.8 s as at 0.2 s.
     const Lesson lesson = loadLesson(lessonPath("head-on-elastic.toml"));
     RenderSettings s = smallSettings(lesson, 1280, 720, 30, 0.0, 1.0);
+    // The balls low in the frame, clear of the top right corner at both instants: a body there would
+    // send a still's inset to another corner or shrink it.
+    s.camera = std::array<double, 4>{-3.0, -1.5, 6.0, 6.0};
     const Rgb energy = lightPalette()["spin"];  // the inset draws kinetic energy in the spin colour
     struct Run {
         int x0 = 1 << 30, x1 = -1, y0 = 1 << 30, y1 = -1;

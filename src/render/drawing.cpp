@@ -40,54 +40,57 @@ Drawing::Drawing(int width, int height, const FontAtlas& font) : width_(width), 
 void Drawing::clear(const Rgba& background) {
     background_ = background;
     items_.clear();
+    roles_.clear();
+    labels_.clear();
+    role_ = Role::Plain;
 }
 
-void Drawing::disc(const Vec2& c, double r, const Rgba& color) { items_.push_back(DiscShape{c, r, color}); }
+void Drawing::disc(const Vec2& c, double r, const Rgba& color) { push(DiscShape{c, r, color}); }
 
-void Drawing::ring(const Vec2& c, double r, double w, const Rgba& color) { items_.push_back(RingShape{c, r, w, color}); }
+void Drawing::ring(const Vec2& c, double r, double w, const Rgba& color) { push(RingShape{c, r, w, color}); }
 
 void Drawing::box(const Vec2& c, const Vec2& half, double angle, const Rgba& color) {
-    items_.push_back(BoxShape{c, half, angle, Fill::Solid, 0, color});
+    push(BoxShape{c, half, angle, Fill::Solid, 0, color});
 }
 
 void Drawing::boxOutline(const Vec2& c, const Vec2& half, double angle, double w, const Rgba& color) {
-    items_.push_back(BoxShape{c, half, angle, Fill::Outline, w, color});
+    push(BoxShape{c, half, angle, Fill::Outline, w, color});
 }
 
 void Drawing::hatchedBox(const Vec2& c, const Vec2& half, double angle, double spacing, const Rgba& color) {
-    items_.push_back(BoxShape{c, half, angle, Fill::Hatched, spacing, color});
+    push(BoxShape{c, half, angle, Fill::Hatched, spacing, color});
 }
 
 void Drawing::polygon(const Vec2& c, const std::vector<Vec2>& v, double angle, const Rgba& color) {
-    items_.push_back(PolygonShape{c, v, angle, Fill::Solid, 0, color});
+    push(PolygonShape{c, v, angle, Fill::Solid, 0, color});
 }
 
 void Drawing::polygonOutline(const Vec2& c, const std::vector<Vec2>& v, double angle, double w, const Rgba& color) {
-    items_.push_back(PolygonShape{c, v, angle, Fill::Outline, w, color});
+    push(PolygonShape{c, v, angle, Fill::Outline, w, color});
 }
 
 void Drawing::hatchedPolygon(const Vec2& c, const std::vector<Vec2>& v, double angle, double spacing,
                              const Rgba& color) {
-    items_.push_back(PolygonShape{c, v, angle, Fill::Hatched, spacing, color});
+    push(PolygonShape{c, v, angle, Fill::Hatched, spacing, color});
 }
 
 void Drawing::line(const Vec2& a, const Vec2& b, double w, const Rgba& color) {
-    items_.push_back(LineShape{a, b, w, color});
+    push(LineShape{a, b, w, color});
 }
 
 void Drawing::arrow(const Vec2& a, const Vec2& b, double w, const Rgba& color) {
     if ((b - a).norm() < 1.0) return;
-    items_.push_back(ArrowShape{a, b, w, color});
+    push(ArrowShape{a, b, w, color});
 }
 
 void Drawing::arcArrow(const Vec2& c, double r, double start, double sweep, double w, const Rgba& color) {
     if (std::abs(sweep) < 1e-3) return;
-    items_.push_back(ArcArrowShape{c, r, start, sweep, w, color});
+    push(ArcArrowShape{c, r, start, sweep, w, color});
 }
 
 void Drawing::triangle(const Vec2& tip, const Vec2& base, double halfWidth, const Rgba& color) {
     if ((tip - base).norm() < 1e-9) return;
-    items_.push_back(TriangleShape{tip, base, halfWidth, color});
+    push(TriangleShape{tip, base, halfWidth, color});
 }
 
 Vec2 Drawing::measure(const std::string& utf8, double size) const {
@@ -98,7 +101,7 @@ Vec2 Drawing::measure(const std::string& utf8, double size) const {
 }
 
 void Drawing::text(const Vec2& topLeft, const std::string& utf8, double size, const Rgba& color, double angle) {
-    items_.push_back(TextShape{topLeft, utf8, size, color, angle, measure(utf8, size)});
+    push(TextShape{topLeft, utf8, size, color, angle, measure(utf8, size)});
 }
 
 namespace {
@@ -141,6 +144,12 @@ void addItem(Extent& e, const DrawItem& item) {
 }
 
 }  // namespace
+
+PixelBox itemBounds(const DrawItem& item) {
+    Extent e;
+    addItem(e, item);
+    return {e.x0, e.y0, e.x1, e.y1};
+}
 
 PixelBox Drawing::bounds() const {
     Extent e;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -112,7 +113,35 @@ struct PixelBox {
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     double width() const { return x1 - x0; }
     double height() const { return y1 - y0; }
+    Vec2 centre() const { return Vec2(0.5 * (x0 + x1), 0.5 * (y0 + y1)); }
+    bool overlaps(const PixelBox& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+    static PixelBox at(const Vec2& topLeft, const Vec2& size) {
+        return {topLeft.x(), topLeft.y(), topLeft.x() + size.x(), topLeft.y() + size.y()};
+    }
 };
+
+// What an item is in the figure, for what reads the drawing back (the label placer, the tests):
+// a body's shape, a placed label (its plate, text and leader line), a readout or inset, or the
+// rest (grid, overlays, joints). The back ends draw every role alike.
+enum class Role : unsigned char { Plain, Body, Label, Readout };
+
+// A label asked for by a painter and placed once the frame is drawn (label_placer.hpp): lines of
+// text centred on each other on a plate of the background, kept off bodies, arrow heads, readouts
+// and other labels.
+struct LabelLine {
+    std::string utf8;
+    double size;  // px height of the em
+    Rgba color;
+};
+struct LabelRequest {
+    std::vector<LabelLine> lines;
+    Vec2 preferred;  // top-left where the painter would put it (drawn there when it is free)
+    PixelBox names;  // the point or box it belongs to: positions are tried around it, a leader line runs to it
+    Rgba plate;
+};
+
+// An item's own screen bounding box (unclipped).
+PixelBox itemBounds(const DrawItem& item);
 
 class Drawing {
 public:
@@ -145,6 +174,14 @@ public:
     // `angle` turns it about that corner (radians clockwise on screen: -pi/2 reads upwards, for
     // a chart's y label, and `topLeft` is then the bottom-left of the turned text).
     void text(const Vec2& topLeft, const std::string& utf8, double size, const Rgba& color, double angle = 0);
+    // A label to place after everything else is drawn (label_placer.hpp); not an item until then.
+    void label(LabelRequest request) { labels_.push_back(std::move(request)); }
+    // The role of the items drawn from now on (Plain after clear()); returns the previous one.
+    Role setRole(Role role) {
+        const Role was = role_;
+        role_ = role;
+        return was;
+    }
     // Width and height of text as text() would draw it.
     Vec2 measure(const std::string& utf8, double size) const;
     const FontAtlas& font() const { return font_; }
@@ -153,6 +190,10 @@ public:
     int height() const { return height_; }
     const Rgba& background() const { return background_; }
     const std::vector<DrawItem>& items() const { return items_; }
+    const std::vector<Role>& roles() const { return roles_; }  // one per item
+    std::vector<DrawItem>& mutableItems() { return items_; }     // for passes over the finished frame
+    const std::vector<LabelRequest>& labelRequests() const { return labels_; }
+    std::vector<LabelRequest> takeLabelRequests() { return std::exchange(labels_, {}); }
 
     // The screen box around everything drawn (each item's own bounding box), within the frame;
     // an empty box at the centre if nothing is drawn.
@@ -163,6 +204,13 @@ private:
     const FontAtlas& font_;
     Rgba background_;
     std::vector<DrawItem> items_;
+    std::vector<Role> roles_;
+    Role role_ = Role::Plain;
+    std::vector<LabelRequest> labels_;
+    template <class Shape> void push(Shape&& s) {
+        items_.emplace_back(std::forward<Shape>(s));
+        roles_.push_back(role_);
+    }
 };
 
 }  // namespace impulse

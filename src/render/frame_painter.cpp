@@ -4,13 +4,17 @@
 #include <cmath>
 #include <cstdio>
 
+#include "coincident_arrows.hpp"
 #include "energy_chart.hpp"
 #include "impact_window.hpp"
 #include "overlay_angles.hpp"
 #include "overlay_arms.hpp"
 #include "overlay_friction.hpp"
 #include "overlay_incoming.hpp"
+#include "label_placer.hpp"
 #include "plate_text.hpp"
+#include "readout_corner.hpp"
+#include "render_error.hpp"
 #include "physics/energy.hpp"
 
 namespace impulse {
@@ -76,6 +80,39 @@ FramePainter::FramePainter(const Lesson& lesson, const SimulationResult& result,
     }
     if (settings.overlays.trail)
         trails_ = Trails(result, settings.from.value_or(0), std::max(settings.to.value_or(0), settings.from.value_or(0)));
+    // A body smaller across than the legible minimum is drawn enlarged about its centre; the frame says so.
+    const double minPx = px(settings.minBodyPx);
+    for (const Body& b : lesson.bodies) {
+        const double across = 2 * camera.toPixels(boundingRadius(b.shape));
+        enlarged_.push_back(across > 0 && across < minPx ? minPx / across : 1.0);
+    }
+    // An animation's readouts stay in one corner: one its moving bodies never reach, if there is one.
+    if (!settings.still) {
+        const double from = settings.from.value_or(0), to = std::max(settings.to.value_or(from), from);
+        constexpr int kSamples = 64;
+        for (int k = 0; k <= kSamples; ++k) {
+            const std::vector<Body> state = stateAt(result, from + (to - from) * k / kSamples);
+            for (size_t i = 0; i < state.size(); ++i)
+                if (!state[i].isStatic) sweptBodies_.push_back(bodyBox(state[i], int(i)));
+        }
+    }
+}
+
+PixelBox FramePainter::bodyBox(const Body& b, int i) const {
+    // The shape's extent on screen: its reach along world +-x and +-y (the directions turned into
+    // its own frame), as drawn.
+    const double c = std::cos(b.angle), sn = std::sin(b.angle);
+    const auto reach = [&](double x, double y) { return reachAlong(b.shape, Vec2(c * x + sn * y, -sn * x + c * y)); };
+    const double k = camera_.scale * drawnScale(i);
+    const Vec2 p = camera_.toPixel(b.position);
+    return {p.x() - k * reach(-1, 0), p.y() - k * reach(0, 1), p.x() + k * reach(1, 0), p.y() + k * reach(0, -1)};
+}
+
+std::vector<PixelBox> FramePainter::bodyBoxes(const std::vector<Body>& state) const {
+    std::vector<PixelBox> out;
+    for (size_t i = 0; i < state.size(); ++i)
+        if (!state[i].isStatic) out.push_back(bodyBox(state[i], int(i)));
+    return out;
 }
 
 bool FramePainter::hasGravity() const { return lesson_.settings.gravity.norm() > 0; }
@@ -100,9 +137,10 @@ void FramePainter::paint(Drawing& c, double t, bool slow) const {
     impactOverlays(c, t);
     if (o.friction) drawFriction(c, view, result_.collisions, t, span, impulseScale_);
     joints_.impactArrows(c, t, state, impulseScale_);
-    labels(c, state);
+    separateCoincidentArrows(c, px(2));
     readouts(c, t, slow, state);
-    if (settings_.overlays.energyPlot) energyPlot(c, t);
+    labels(c, state);
+    placeLabels(c, LabelPlacement{settings_.placeLabels, px(1)});  // last: they keep off everything drawn
 }
 
 void FramePainter::grid(Drawing& c) const {
@@ -132,6 +170,7 @@ void FramePainter::grid(Drawing& c) const {
     const double len = step * camera_.scale;
     const Vec2 end(camera_.width - px(24), camera_.height - px(28));
     const Vec2 start = end - Vec2(len, 0);
+    const Role was = c.setRole(Role::Readout);
     c.line(start, end, px(3), theme_.text);
     c.line(start - Vec2(0, px(6)), start + Vec2(0, px(6)), px(2), theme_.text);
     c.line(end - Vec2(0, px(6)), end + Vec2(0, px(6)), px(2), theme_.text);
@@ -141,16 +180,19 @@ void FramePainter::grid(Drawing& c) const {
     const Vec2 size = c.measure(label, px(theme_.labelSize));
     c.text(Vec2(0.5 * (start.x() + end.x()) - 0.5 * size.x(), end.y() - px(8) - size.y()), label, px(theme_.labelSize),
            theme_.text);
+    c.setRole(was);
 }
 
 void FramePainter::bodies(Drawing& c, const std::vector<Body>& state) const {
     const double outline = px(theme_.outlineWidth);
+    const Role was = c.setRole(Role::Body);
     for (size_t i = 0; i < state.size(); ++i) {
         const Body& b = state[i];
         const Vec2 centre = camera_.toPixel(b.position);
         const double screenAngle = -b.angle;  // y points down on screen
+        const double scale = camera_.scale * drawnScale(int(i));  // px per m of the body as drawn
         if (const auto* circle = std::get_if<Circle>(&b.shape)) {
-            const double r = camera_.toPixels(circle->radius);
+            const double r = scale * circle->radius;
             c.disc(centre, r, b.isStatic ? theme_.staticBody : bodyColor(int(i)));
             c.ring(centre, r - 0.5 * outline, outline, theme_.outline);
             // A spoke, so that spin is visible.
@@ -159,7 +201,7 @@ void FramePainter::bodies(Drawing& c, const std::vector<Body>& state) const {
         } else if (const auto* poly = std::get_if<Polygon>(&b.shape)) {
             // The body's frame has y up, the screen's y down: flip each vertex (the winding flips too).
             std::vector<Vec2> v;
-            for (const Vec2& local : poly->vertices()) v.push_back(Vec2(local.x(), -local.y()) * camera_.scale);
+            for (const Vec2& local : poly->vertices()) v.push_back(Vec2(local.x(), -local.y()) * scale);
             if (b.isStatic) c.hatchedPolygon(centre, v, screenAngle, px(12), theme_.staticBody);
             else c.polygon(centre, v, screenAngle, bodyColor(int(i)));
             c.polygonOutline(centre, v, screenAngle, outline, theme_.outline);
@@ -170,12 +212,12 @@ void FramePainter::bodies(Drawing& c, const std::vector<Body>& state) const {
                 for (int k = 0; k < poly->count(); ++k)
                     if (poly->normals()[k].x() > 0)
                         exit = std::min(exit, poly->normals()[k].dot(poly->vertices()[k]) / poly->normals()[k].x());
-                const Vec2 tip = centre + 0.6 * exit * camera_.scale * Vec2(std::cos(screenAngle), std::sin(screenAngle));
+                const Vec2 tip = centre + 0.6 * exit * scale * Vec2(std::cos(screenAngle), std::sin(screenAngle));
                 c.line(centre, tip, outline, theme_.outline);
                 c.disc(centre, 1.6 * outline, theme_.outline);
             }
         } else {
-            const Vec2 half = std::get<Box>(b.shape).halfExtents() * camera_.scale;
+            const Vec2 half = std::get<Box>(b.shape).halfExtents() * scale;
             if (b.isStatic) c.hatchedBox(centre, half, screenAngle, px(12), theme_.staticBody);
             else c.box(centre, half, screenAngle, bodyColor(int(i)));
             c.boxOutline(centre, half - Vec2(0.5 * outline, 0.5 * outline), screenAngle, outline, theme_.outline);
@@ -187,6 +229,7 @@ void FramePainter::bodies(Drawing& c, const std::vector<Body>& state) const {
             }
         }
     }
+    c.setRole(was);
 }
 
 void FramePainter::motionOverlays(Drawing& c, const std::vector<Body>& state) const {
@@ -244,8 +287,8 @@ void FramePainter::impactOverlays(Drawing& c, double t) const {
             faint.a *= 0.6f;  // under n and p, which are drawn on top
             c.arrow(p, p + J, 1.3 * w, faint);
             c.arrow(p, p - J, 1.3 * w, faint);
-            plateText(c, p + J + Vec2(px(6), px(2)), "j n", labelSize, theme_.impulse, theme_.background);
-            plateText(c, p - J + Vec2(px(6), px(2)), "−j n", labelSize, theme_.impulse, theme_.background);
+            plateText(c, p + J + Vec2(px(6), px(2)), "j n", labelSize, theme_.impulse, theme_.background, pointBox(p + J));
+            plateText(c, p - J + Vec2(px(6), px(2)), "−j n", labelSize, theme_.impulse, theme_.background, pointBox(p - J));
         }
         if (o.normal) {
             const Vec2 n = rec.normal.cwiseProduct(flipY), tan = rec.tangent.cwiseProduct(flipY);
@@ -253,9 +296,9 @@ void FramePainter::impactOverlays(Drawing& c, double t) const {
             c.arrow(p, p + axis * n, 0.7 * w, theme_.normal);
             c.arrow(p, p + axis * tan, 0.7 * w, theme_.tangent);
             plateText(c, p + (axis + px(8)) * n - Vec2(0.3 * labelSize, 0.6 * labelSize), "n", labelSize, theme_.normal,
-                      theme_.background);
+                      theme_.background, pointBox(p + axis * n));
             plateText(c, p + (axis + px(8)) * tan - Vec2(0.3 * labelSize, 0.6 * labelSize), "p", labelSize,
-                      theme_.tangent, theme_.background);
+                      theme_.tangent, theme_.background, pointBox(p + axis * tan));
         }
         if (o.contact) {
             for (int k = 0; k < rec.pointCount; ++k) {
@@ -270,70 +313,82 @@ void FramePainter::impactOverlays(Drawing& c, double t) const {
 void FramePainter::labels(Drawing& c, const std::vector<Body>& state) const {
     if (!settings_.overlays.labels) return;
     const double size = px(theme_.labelSize);
-    struct Label {
-        std::string line1, line2;
-        Vec2 s1, s2;
-        double cx, y;  // centre x, top
-        bool isStatic;
-        double width() const { return std::max(s1.x(), s2.x()); }
-        double height() const { return s1.y() + (line2.empty() ? 0 : s2.y()); }
-    };
-    std::vector<Label> placed;
+    const PixelBox frame{0, 0, double(camera_.width), double(camera_.height)};
     for (size_t i = 0; i < state.size(); ++i) {
         const Body& b = state[i];
-        // Above the body, clear of it: the label never covers what it names.
-        const Vec2 centre = camera_.toPixel(b.position);
-        const double top = std::min(centre.y() - camera_.toPixels(boundingRadius(b.shape)), joints_.supportTop(int(i))) - px(8);
-        Label l;
-        l.line1 = lesson_.names[i];
+        LabelLine name{lesson_.names[i], size, theme_.text}, data{"", 0.85 * size, theme_.mutedText};
         if (!b.isStatic) {
-            l.line2 = "m = " + sig3(b.mass) + " kg   |v| = " + sig3(b.velocity.norm()) + " m/s";
-            if (result_.models.rotation) l.line2 += "   ω = " + sig3(b.angularVelocity) + " rad/s";
+            data.utf8 = "m = " + sig3(b.mass) + " kg   |v| = " + sig3(b.velocity.norm()) + " m/s";
+            if (result_.models.rotation) data.utf8 += "   ω = " + sig3(b.angularVelocity) + " rad/s";
         }
-        l.s1 = c.measure(l.line1, size);
-        l.s2 = c.measure(l.line2, 0.85 * size);
-        l.cx = centre.x();
-        l.isStatic = b.isStatic;
-        l.y = b.isStatic ? centre.y() - 0.5 * l.s1.y()  // static bodies are named on themselves
-                         : top - l.height() - (settings_.overlays.spin ? px(14) : 0);
-        // Labels of moving bodies never overlap each other: a later one moves up above an earlier.
-        if (!b.isStatic)
-            for (bool moved = true; moved;) {
-                moved = false;
-                for (const Label& o : placed) {
-                    if (o.isStatic) continue;
-                    const bool apartX = std::abs(o.cx - l.cx) >= 0.5 * (o.width() + l.width()) + px(6);
-                    const bool apartY = l.y + l.height() + px(2) <= o.y || o.y + o.height() + px(2) <= l.y;
-                    if (!apartX && !apartY) {
-                        l.y = o.y - l.height() - px(4);
-                        moved = true;
-                    }
-                }
-            }
-        placed.push_back(l);
-    }
-    for (const Label& l : placed) {
-        plateText(c, Vec2(l.cx - 0.5 * l.s1.x(), l.y), l.line1, size, theme_.text, theme_.background);
-        if (!l.line2.empty())
-            plateText(c, Vec2(l.cx - 0.5 * l.s2.x(), l.y + l.s1.y()), l.line2, 0.85 * size, theme_.mutedText,
-                      theme_.background);
+        LabelRequest r{{name}, Vec2::Zero(), bodyBox(b, int(i)), theme_.background};
+        if (!data.utf8.empty()) r.lines.push_back(data);
+        const Vec2 s1 = c.measure(name.utf8, size), s2 = data.utf8.empty() ? Vec2(0, 0) : c.measure(data.utf8, data.size);
+        const Vec2 block(std::max(s1.x(), s2.x()), s1.y() + s2.y());
+        if (b.isStatic) {
+            // Named on the part of it in view (a long floor's centre may be far off screen).
+            r.names = {std::max(r.names.x0, frame.x0), std::max(r.names.y0, frame.y0), std::min(r.names.x1, frame.x1),
+                       std::min(r.names.y1, frame.y1)};
+            r.preferred = r.names.centre() - 0.5 * block;
+        } else {
+            // Above the body, clear of it and of its supports and spin arrow: the label never covers what it names.
+            const double reach = camera_.toPixels(boundingRadius(b.shape)) * drawnScale(int(i));
+            const double top = std::min(camera_.toPixel(b.position).y() - reach, joints_.supportTop(int(i))) - px(8);
+            r.preferred = Vec2(r.names.centre().x() - 0.5 * block.x(), top - block.y() - (settings_.overlays.spin ? px(14) : 0));
+        }
+        c.label(std::move(r));
     }
 }
 
 void FramePainter::readouts(Drawing& c, double t, bool slow, const std::vector<Body>& state) const {
     const double size = px(theme_.readoutSize);
     const double margin = px(18);
+    const Role was = c.setRole(Role::Readout);
+    std::vector<PixelBox> taken;  // the scale bar (drawn with the grid), the title, each readout placed
+    for (size_t k = 0; k < c.items().size(); ++k)
+        if (c.roles()[k] == Role::Readout) taken.push_back(itemBounds(c.items()[k]));
+    double y = px(10);
     if (!settings_.print) {  // a printed figure has the sheet's title above it
         const Vec2 title = c.measure(lesson_.title, px(theme_.titleSize));
-        c.text(Vec2(0.5 * (camera_.width - title.x()), px(10)), lesson_.title, px(theme_.titleSize), theme_.text);
+        c.text(Vec2(0.5 * (camera_.width - title.x()), y), lesson_.title, px(theme_.titleSize), theme_.text);
+        taken.push_back(PixelBox::at(Vec2(0.5 * (camera_.width - title.x()), y), title));
+        y += title.y();
     }
+    // The legend of what is not to scale: bodies drawn larger than they are, so that they can be seen.
+    std::string enlarged;
+    for (size_t i = 0; i < state.size(); ++i)
+        if (drawnScale(int(i)) > 1)
+            enlarged.append(enlarged.empty() ? "not to scale: " : ", ").append(lesson_.names[i]).append(" drawn ").append(
+                sig3(drawnScale(int(i)))).append("× its size");
+    if (!enlarged.empty()) {
+        const double noteSize = 0.8 * size;
+        const Vec2 m = c.measure(enlarged, noteSize);
+        c.text(Vec2(0.5 * (camera_.width - m.x()), y), enlarged, noteSize, theme_.mutedText);
+        taken.push_back(PixelBox::at(Vec2(0.5 * (camera_.width - m.x()), y), m));
+    }
+    // Each readout in the first corner of its own that no body reaches: over the whole range in an
+    // animation (so it stays put), else in this frame; where it covers least if none is free.
+    const std::vector<PixelBox> now = bodyBoxes(state);
+    const auto free = [&](std::initializer_list<Corner> order, const Vec2& box, const CornerMargins& m) {
+        std::optional<PixelBox> b;
+        if (!settings_.still) b = freeCorner(order, box, camera_.width, camera_.height, m, sweptBodies_, taken);
+        if (!b) b = freeCorner(order, box, camera_.width, camera_.height, m, now, taken);
+        return b;
+    };
+    const auto place = [&](std::initializer_list<Corner> order, const Vec2& box, const CornerMargins& m) {
+        std::optional<PixelBox> b = free(order, box, m);
+        if (!b) b = leastCoveredCorner(order, box, camera_.width, camera_.height, m, now, taken);
+        taken.push_back(*b);
+        return Vec2(b->x0, b->y0);
+    };
+    const CornerMargins corner{margin, px(10), margin};
     if (settings_.overlays.time) {
         // Slowed K times, frames are 1/(fps K) apart: a decimal more per factor of ten, so the
         // readout still moves from frame to frame.
         const double k = slow ? settings_.slowMotion.value_or(1) : 1;
         std::string s = "t = " + fixed(t, 3 + std::min(3, int(std::ceil(std::log10(k) - 1e-9)))) + " s";
         if (slow) s += "   (slow motion ×1/" + (k == std::round(k) ? fixed(k, 0) : sig3(k)) + ")";
-        c.text(Vec2(margin, px(10)), s, size, theme_.text);
+        c.text(place({Corner::TopLeft, Corner::TopRight}, c.measure(s, size), corner), s, size, theme_.text);
     }
     if (settings_.overlays.energy) {
         double ke = 0;
@@ -346,23 +401,55 @@ void FramePainter::readouts(Drawing& c, double t, bool slow, const std::vector<B
             s += "   PE = m g h = " + sig3(pe) + " J   E = " + sig3(ke + pe) + " J";
         }
         s += "     p = (" + sig3(p.x()) + ", " + sig3(p.y()) + ") kg·m/s";
-        c.text(Vec2(margin, camera_.height - margin - c.measure(s, size).y()), s, size, theme_.text);
+        c.text(place({Corner::BottomLeft, Corner::BottomRight}, c.measure(s, size), corner), s, size, theme_.text);
     }
+    if (settings_.overlays.energyPlot) {
+        // The inset in a free corner, shrunk to fit one if it must; else full size where it covers least.
+        const auto corners = {Corner::TopRight, Corner::TopLeft, Corner::BottomRight, Corner::BottomLeft};
+        const CornerMargins m{px(12), px(40), px(40)};
+        bool drawn = false;
+        for (double shrink : {1.0, 0.85, 0.7}) {
+            const auto inset = insetLayout(c.font(), shrink);
+            if (!inset) continue;
+            if (const auto b = free(corners, Vec2(inset->first.width, inset->first.height), m)) {
+                energyPlot(c, t, Vec2(b->x0, b->y0), inset->first, inset->second);
+                drawn = true;
+                break;
+            }
+        }
+        if (const auto inset = drawn ? std::nullopt : insetLayout(c.font(), 1.0))
+            energyPlot(c, t, place(corners, Vec2(inset->first.width, inset->first.height), m), inset->first, inset->second);
+    }
+    c.setRole(was);
 }
 
-void FramePainter::energyPlot(Drawing& c, double t) const {
-    // Top right, under the title's line, on a plate of the background so bodies behind it do not
-    // confuse the curves.
-    ChartSettings cs;
-    cs.width = int(0.36 * camera_.width), cs.height = int(0.34 * camera_.height);
-    cs.title = energyHistory_.size() > 3 ? "energy and momentum" : "kinetic energy and momentum";  // with PE and E
-    cs.xLabel = "t (s)";
-    cs.textScale = 0.8 * px(1);
-    const Vec2 origin(camera_.width - px(12) - cs.width, px(40));
+std::optional<std::pair<ChartSettings, ChartLayout>> FramePainter::insetLayout(const FontAtlas& font, double shrink) const {
+    // The chart's tick labels (15 px at text scale 1) never below 8 px: a small frame gives the
+    // inset more of itself, then drops the title, then the x label, rather than fail or blur.
+    const double textScale = std::max(0.8 * px(1), 8.0 / 15.0);
+    for (double grow : {1.0, 1.3, 1.6})
+        for (int drop = 0; drop < 3; ++drop) {
+            ChartSettings cs;
+            cs.width = int(shrink * std::min(0.36 * grow, 0.56) * camera_.width);
+            cs.height = int(shrink * std::min(0.34 * grow, 0.54) * camera_.height);
+            if (drop == 0) cs.title = energyHistory_.size() > 3 ? "energy and momentum" : "kinetic energy and momentum";  // with PE and E
+            if (drop < 2) cs.xLabel = "t (s)";
+            cs.textScale = textScale;
+            try {
+                return std::pair{cs, layoutChart(cs, energyHistory_, font)};
+            } catch (const RenderError&) {
+                // too small for this much: try with less, then larger
+            }
+        }
+    return std::nullopt;  // a frame too small for any inset: none
+}
+
+void FramePainter::energyPlot(Drawing& c, double t, const Vec2& origin, const ChartSettings& cs,
+                              const ChartLayout& layout) const {
+    // On a plate of the background, so bodies behind it do not confuse the curves.
     Rgba plate = theme_.background;
     plate.a = 0.88f;
     c.box(origin + 0.5 * Vec2(cs.width, cs.height), 0.5 * Vec2(cs.width, cs.height), 0, plate);
-    const ChartLayout layout = layoutChart(cs, energyHistory_, c.font());
     std::vector<ChartSeries> sofar = energyHistory_;
     for (ChartSeries& s : sofar) {
         const size_t n = size_t(std::upper_bound(s.x.begin(), s.x.end(), t) - s.x.begin());

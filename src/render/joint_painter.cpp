@@ -295,7 +295,7 @@ void JointPainter::arrowLabel(Drawing& c, const Vec2& end, const Vec2& away, con
     const double size = 1.1 * px(theme_.labelSize);
     const Vec2 m = c.measure(label, size);
     const Vec2 centre = end + (px(8) + 0.5 * std::max(m.x(), m.y())) * away;
-    plateText(c, centre - 0.5 * m, label, size, color, theme_.background);
+    plateText(c, centre - 0.5 * m, label, size, color, theme_.background, pointBox(end));
 }
 
 void JointPainter::impactArrows(Drawing& c, double t, const std::vector<Body>& state, double impulseScale) const {

@@ -22,22 +22,10 @@ std::string degrees(double d) {
     return buf;
 }
 
-// The labels of one frame's arcs, kept apart: a label that would overlap one already placed
-// moves outwards along its arc's bisector until it does not (arcs at one point share bisectors).
-struct LabelSpots {
-    std::vector<std::pair<Vec2, Vec2>> boxes;  // top-left, size
-    bool clear(const Vec2& at, const Vec2& m) const {
-        for (const auto& [p, q] : boxes)
-            if (at.x() < p.x() + q.x() && p.x() < at.x() + m.x() && at.y() < p.y() + q.y() && p.y() < at.y() + m.y())
-                return false;
-        return true;
-    }
-};
-
 // An arc at `centre` (px) from screen direction a to screen direction b the short way, with
 // both rays drawn from the centre out past the arc, and its value beside the arc's middle.
 // Angles below half a degree have no arc to draw.
-void angleArc(Drawing& c, const OverlayView& v, LabelSpots& spots, const Vec2& centre, const Vec2& a, const Vec2& b,
+void angleArc(Drawing& c, const OverlayView& v, const Vec2& centre, const Vec2& a, const Vec2& b,
               double radius, const std::string& name, double valueDegrees, const Rgba& color) {
     if (valueDegrees < 0.5) return;
     const double w = v.px(1.6);
@@ -58,11 +46,9 @@ void angleArc(Drawing& c, const OverlayView& v, LabelSpots& spots, const Vec2& c
     const double size = 0.85 * v.px(v.theme.labelSize);
     const Vec2 m = c.measure(label, size);
     const Vec2 u(std::cos(mid), std::sin(mid));
-    double reach = radius + v.px(6) + 0.5 * std::abs(u.x()) * m.x() + 0.5 * std::abs(u.y()) * m.y();
-    for (int tries = 0; tries < 12 && !spots.clear(centre + reach * u - 0.5 * m, m); ++tries) reach += 0.6 * m.y();
-    const Vec2 topLeft = centre + reach * u - 0.5 * m;
-    spots.boxes.push_back({topLeft, m});
-    plateText(c, topLeft, label, size, color, v.theme.background);
+    // Beyond the arc's middle; the label placer moves it if that is taken (arcs at one point share bisectors).
+    const double reach = radius + v.px(6) + 0.5 * std::abs(u.x()) * m.x() + 0.5 * std::abs(u.y()) * m.y();
+    plateText(c, centre + reach * u - 0.5 * m, label, size, color, v.theme.background, pointBox(centre + radius * u));
 }
 
 // The half of the line of action (n or -n, on screen) at an acute angle to `dir`.
@@ -73,7 +59,6 @@ Vec2 acuteHalf(const Vec2& nScreen, const Vec2& dir) { return dir.dot(nScreen) >
 void drawAngles(Drawing& c, const OverlayView& v, const std::vector<CollisionRecord>& records, double t, double span) {
     const Rgba& color = v.theme.mutedText;
     const double r0 = v.px(34);
-    LabelSpots spots;
     for (const CollisionRecord& rec : records) {
         if (rec.kind != RecordKind::Collision || !impactShownAt(records, rec, t, span)) continue;
         const PointTrace& pt = rec.points[0];
@@ -102,12 +87,12 @@ void drawAngles(Drawing& c, const OverlayView& v, const std::vector<CollisionRec
             if (moving(k, in)) {
                 const Vec2 from = -OverlayView::onScreen(in).normalized();  // towards where it came from
                 const Vec2 half = acuteHalf(n, from);
-                angleArc(c, v, spots, P, half, from, r, "incidence" + who + (centresOnN ? " (n: line of centres)" : ""), angleBetweenDegrees(half, from), color);
+                angleArc(c, v, P, half, from, r, "incidence" + who + (centresOnN ? " (n: line of centres)" : ""), angleBetweenDegrees(half, from), color);
             }
             if (moving(k, out)) {
                 const Vec2 to = OverlayView::onScreen(out).normalized();
                 const Vec2 half = acuteHalf(n, to);
-                angleArc(c, v, spots, P, half, to, r * 1.9, "rebound" + who, angleBetweenDegrees(half, to), color);
+                angleArc(c, v, P, half, to, r * 1.9, "rebound" + who, angleBetweenDegrees(half, to), color);
             }
         }
         if (free && !centresOnN && (c2 - c1).norm() >= 1) {
@@ -117,7 +102,7 @@ void drawAngles(Drawing& c, const OverlayView& v, const std::vector<CollisionRec
                     const Vec2 in = rec.before[size_t(k)].velocity;
                     if (!moving(k, in)) continue;
                     const Vec2 towards = k == 0 ? line : Vec2(-line);
-                    angleArc(c, v, spots, k == 0 ? c1 : c2, towards, OverlayView::onScreen(in).normalized(), r0,
+                    angleArc(c, v, k == 0 ? c1 : c2, towards, OverlayView::onScreen(in).normalized(), r0,
                              "line of centres", angleBetweenDegrees(towards, OverlayView::onScreen(in)), color);
                 }
             }
@@ -126,7 +111,7 @@ void drawAngles(Drawing& c, const OverlayView& v, const std::vector<CollisionRec
         if (moving(0, rec.after[0].velocity) && moving(1, rec.after[1].velocity)) {
             const Vec2 a = OverlayView::onScreen(rec.after[0].velocity).normalized();
             const Vec2 b = OverlayView::onScreen(rec.after[1].velocity).normalized();
-            angleArc(c, v, spots, P, a, b, r0 * 3.2, "paths after", angleBetweenDegrees(a, b), color);
+            angleArc(c, v, P, a, b, r0 * 3.2, "paths after", angleBetweenDegrees(a, b), color);
         }
     }
 }

@@ -22,7 +22,7 @@ void arm(Drawing& c, const OverlayView& v, const Vec2& origin, const Vec2& point
     const Vec2 m = c.measure(label, size);
     // The label's centre a little off the middle of the arm, perpendicular to it.
     const Vec2 centre = 0.5 * (a + b) + (v.px(8) + 0.5 * m.norm()) * side;
-    plateText(c, centre - 0.5 * m, label, size, v.theme.arm, v.theme.background);
+    plateText(c, centre - 0.5 * m, label, size, v.theme.arm, v.theme.background, pointBox(0.5 * (a + b)));
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ void tipLabel(Drawing& c, const OverlayView& v, const Vec2& from, const Vec2& ti
     const Vec2 d = tip - from;
     const Vec2 u = d.norm() > 0 ? Vec2(d / d.norm()) : Vec2(1, 0);
     const Vec2 centre = tip + (v.px(6) + 0.5 * std::abs(u.x()) * m.x() + 0.5 * std::abs(u.y()) * m.y()) * u;
-    plateText(c, centre - 0.5 * m, s, size, color, v.theme.background);
+    plateText(c, centre - 0.5 * m, s, size, color, v.theme.background, pointBox(tip));
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ void drawIncoming(Drawing& c, const OverlayView& v, const std::vector<CollisionR
             const Vec2 at = tip + Vec2(u.y(), -u.x()) * (v.px(10) + 0.5 * m.y()) - 0.5 * m;
             Rgba label = v.theme.velocity;
             label.a *= 0.7f;
-            plateText(c, at, "before", size, label, v.theme.background);
+            plateText(c, at, "before", size, label, v.theme.background, pointBox(tip));
         }
     }
 }

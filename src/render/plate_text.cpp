@@ -2,11 +2,9 @@
 
 namespace impulse {
 
-void plateText(Drawing& c, const Vec2& topLeft, const std::string& s, double size, const Rgba& color, Rgba plate) {
-    const Vec2 m = c.measure(s, size);
-    plate.a = 0.78f;
-    c.box(topLeft + 0.5 * m, 0.5 * m + Vec2(3, 1), 0, plate);
-    c.text(topLeft, s, size, color);
+void plateText(Drawing& c, const Vec2& topLeft, const std::string& s, double size, const Rgba& color, const Rgba& plate,
+               const PixelBox& names) {
+    c.label(LabelRequest{{LabelLine{s, size, color}}, topLeft, names, plate});
 }
 
 }  // namespace impulse

@@ -28,4 +28,10 @@ bool setOverlay(Overlays& o, const std::string& name, bool on) {
     return true;
 }
 
+std::optional<Framing> framingNamed(const std::string& name) {
+    if (name == "motion") return Framing::Motion;
+    if (name == "impact") return Framing::Impact;
+    return std::nullopt;
+}
+
 }  // namespace impulse

@@ -43,6 +43,13 @@ struct PrintFigure {
     double labelPt = 8.5;                  // a body's label's em; the others keep their ratio to it
 };
 
+// What the camera frames: the whole motion over the range, or the impacts (the contact points and
+// the bodies in each contact, filling half the frame).
+enum class Framing { Motion, Impact };
+
+// "motion" or "impact" (the names of --frame and [render] frame); none for another name.
+std::optional<Framing> framingNamed(const std::string& name);
+
 struct RenderSettings {
     int width = 1280, height = 720;
     double fps = 30;
@@ -56,6 +63,10 @@ struct RenderSettings {
     std::string theme = "light";     // light, dark, or a theme file
     std::optional<std::array<double, 4>> camera;  // xmin, ymin, xmax, ymax (m); default: automatic
     std::optional<PrintFigure> print;             // a vector figure for print, not a frame of the screen
+    // Unset: the impact for `--still impact` (each impact's stills framed on it), the motion otherwise.
+    std::optional<Framing> frame;
+    double minBodyPx = 16;        // no body is drawn smaller across than this (px at 720 lines); 0: true size
+    bool placeLabels = true;      // false: labels where their painters put them, overlaps and all (for tests)
 };
 
 }  // namespace impulse
