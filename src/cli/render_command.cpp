@@ -31,6 +31,12 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
                     "png (default) or svg: SVG 1.1 of the same scene, layout, overlays and theme, its labels as text "
                     "(selectable); frame_00000.svg, ..., stills still_tT.svg, impactN_at.svg; needs no OpenGL")
         ->check(CLI::IsMember({"png", "svg"}));
+    cmd->add_option("--frame", o.frame,
+                    "What the camera frames: motion (the whole motion over the range) or impact (the contact points "
+                    "and the bodies in each contact, filling half the frame; a large static body only near the "
+                    "contact). Default: impact for --still impact (each impact's stills framed on it), else motion, "
+                    "or [render] frame")
+        ->check(CLI::IsMember({"motion", "impact"}));
     cmd->add_option("--video", o.video, "Also write FILE.mp4 or FILE.gif by piping the frames to ffmpeg");
     cmd->add_option("--theme", o.theme, "light (default), dark, or a theme file like assets/theme-light.toml");
     cmd->add_option("--show", o.show,
@@ -51,7 +57,10 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
     cmd->add_flag("--quiet", o.quiet, "No progress bar and no summary");
     cmd->footer(
         "Defaults come from the lesson's [render] table, then these options. Overlays on by default: velocity, spin,\n"
-        "contact, normal, impulse, labels, time, energy, joints, blows.\n"
+        "contact, normal, impulse, labels, time, energy, joints, blows. A body smaller than 16 px across (at 720 lines)\n"
+        "is drawn enlarged to that size, and the frame says so under the title (\"not to scale: ...\"). Labels are\n"
+        "placed clear of each other, the bodies, arrow heads and readouts (with a leader line when moved away);\n"
+        "the readouts and the energy_plot inset go to a corner no body reaches.\n"
         "Examples:\n"
         "  impulse render lessons/7.2-spinning-boxes.toml --out frames/7.2\n"
         "  impulse render 7.1 --out stills --still impact --size 1920x1080\n"
@@ -103,6 +112,7 @@ int runRender(const RenderOptions& o, const std::string& argv0) {
         if (o.to) s.to = *o.to;
         if (o.slowMotion) s.slowMotion = *o.slowMotion;
         if (o.theme) s.theme = *o.theme;
+        if (o.frame) s.frame = framingNamed(*o.frame);
         applyOverlays(o.show, true, s);
         applyOverlays(o.hide, false, s);
 

@@ -16,7 +16,7 @@ struct RenderOptions {
     std::string out;
     std::string size;
     std::optional<double> fps, from, to, slowMotion;
-    std::optional<std::string> still, theme;
+    std::optional<std::string> still, theme, frame;
     std::string video;
     std::string format = "png";  // png or svg
     std::vector<std::string> show, hide;

@@ -21,6 +21,7 @@ struct LessonRender {
     std::optional<double> slowMotion;         // >= 1
     std::optional<double> slowWindow;         // s, > 0
     std::optional<std::array<double, 4>> camera;  // xmin, ymin, xmax, ymax in m
+    std::optional<std::string> frame;         // "motion" | "impact": what the camera frames
     std::optional<std::string> theme;
     std::vector<std::string> show, hide;      // overlay names
 };

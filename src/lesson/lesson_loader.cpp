@@ -55,7 +55,7 @@ const std::vector<std::string>& lessonTemplateKeys() {
 
 const std::vector<std::string>& lessonRenderKeys() {
     static const std::vector<std::string> keys = {"from",   "to",    "fps",  "slow_motion", "slow_window",
-                                                  "camera", "theme", "show", "hide"};
+                                                  "camera", "frame", "theme", "show", "hide"};
     return keys;
 }
 
@@ -561,6 +561,11 @@ LessonRender readRender(const TableReader& r) {
         for (int k = 0; k < 4; ++k) c[k] = r.numberAt(*a->get(k), "camera", "");
         if (!(c[2] > c[0] && c[3] > c[1])) r.fail(n, "camera", "needs xmin < xmax and ymin < ymax");
         out.camera = c;
+    });
+    d.attempt([&] {
+        out.frame = r.text("frame");
+        if (out.frame && *out.frame != "motion" && *out.frame != "impact")
+            r.fail(r.node("frame"), "frame", "expected \"motion\" or \"impact\", found \"" + *out.frame + "\"");
     });
     d.attempt([&] { out.theme = r.text("theme"); });
     for (const char* key : {"show", "hide"}) {

@@ -14,8 +14,20 @@ struct Bounds {
         lo = lo.cwiseMin(c - Vec2(r, r));
         hi = hi.cwiseMax(c + Vec2(r, r));
     }
+    // A body's own extent: its shape's reach along world +-x and +-y.
+    void add(const Body& b) {
+        const double c = std::cos(b.angle), s = std::sin(b.angle);
+        const auto reach = [&](double x, double y) { return reachAlong(b.shape, Vec2(c * x + s * y, -s * x + c * y)); };
+        lo = lo.cwiseMin(b.position - Vec2(reach(-1, 0), reach(0, -1)));
+        hi = hi.cwiseMax(b.position + Vec2(reach(1, 0), reach(0, 1)));
+    }
     bool empty() const { return !(lo.x() <= hi.x()); }
 };
+}  // namespace
+
+namespace {
+// Keep the top and bottom 10% of the frame for the readouts.
+constexpr double kUsableHeight = 0.8;
 }  // namespace
 
 Camera frameMotion(const SimulationResult& result, const std::vector<double>& times, int width, int height,
@@ -55,10 +67,43 @@ Camera frameMotion(const SimulationResult& result, const std::vector<double>& ti
         moving.hi = near.hi + Vec2(margin, margin);
     }
     const Vec2 size = moving.hi - moving.lo;
-    // Keep the top and bottom 10% of the frame for the readouts.
-    const double usableHeight = 0.8 * height;
+    const double usableHeight = kUsableHeight * height;
     cam.scale = std::min(width / std::max(size.x(), 1e-12), usableHeight / std::max(size.y(), 1e-12));
     cam.centre = 0.5 * (moving.lo + moving.hi);
+    return cam;
+}
+
+Camera frameImpacts(const SimulationResult& result, const std::vector<size_t>& records, int width, int height) {
+    Bounds moving;  // the free bodies in the contacts and the contact points
+    std::vector<std::pair<double, int>> statics;  // the static bodies in them: (instant, body)
+    for (size_t k : records) {
+        const CollisionRecord& rec = result.collisions[k];
+        const std::vector<Body> state = stateAt(result, rec.time);
+        for (int i = 0; i < rec.pointCount; ++i) moving.add(rec.points[size_t(i)].point, 0.0);
+        for (int body : {rec.body1, rec.body2}) {
+            if (body < 0 || size_t(body) >= state.size()) continue;
+            const Body& b = state[size_t(body)];
+            if (b.isStatic) statics.push_back({rec.time, body});
+            else moving.add(b);
+        }
+    }
+    if (moving.empty()) moving.add(Vec2::Zero(), 1.0);
+    // A static body's part near the moving ones: half as far again as they reach.
+    const Vec2 size = moving.hi - moving.lo;
+    const double reach = 0.5 * std::max(size.x(), size.y());
+    Bounds all = moving;
+    for (const auto& [t, body] : statics) {
+        Bounds own;
+        own.add(stateAt(result, t)[size_t(body)]);
+        const Vec2 lo = own.lo.cwiseMax(moving.lo - Vec2(reach, reach));
+        const Vec2 hi = own.hi.cwiseMin(moving.hi + Vec2(reach, reach));
+        if (lo.x() <= hi.x() && lo.y() <= hi.y()) all.lo = all.lo.cwiseMin(lo), all.hi = all.hi.cwiseMax(hi);
+    }
+    const Vec2 s = (all.hi - all.lo).cwiseMax(Vec2(1e-12, 1e-12));
+    Camera cam;
+    cam.width = width, cam.height = height;
+    cam.scale = kImpactFill * std::min(width / s.x(), kUsableHeight * height / s.y());
+    cam.centre = 0.5 * (all.lo + all.hi);
     return cam;
 }
 

@@ -27,4 +27,13 @@ struct Camera {
 Camera frameMotion(const SimulationResult& result, const std::vector<double>& times, int width, int height,
                    const std::optional<std::array<double, 4>>& window, const std::vector<Vec2>& fixedPoints = {});
 
+// The fraction of the frame (of its usable height or width, whichever is tighter) that an
+// impact's bodies fill under frameImpacts: the rest is room for the arrows and labels around them.
+constexpr double kImpactFill = 0.5;
+
+// Frames the impacts `records` (indices into result.collisions): each one's contact points and
+// the bodies in its contact at its instant, a large static body only near the contact (a 6 m wall
+// shows the part by the puck). The box around them fills kImpactFill of the frame.
+Camera frameImpacts(const SimulationResult& result, const std::vector<size_t>& records, int width, int height);
+
 }  // namespace impulse

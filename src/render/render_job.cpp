@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "canvas.hpp"
 #include "drawing.hpp"
@@ -31,6 +32,7 @@ RenderSettings settingsFromLesson(const Lesson& lesson) {
     if (r.slowMotion) s.slowMotion = *r.slowMotion;
     if (r.slowWindow) s.slowWindow = *r.slowWindow;
     s.camera = r.camera;
+    if (r.frame) s.frame = framingNamed(*r.frame);  // the loader checked the name
     if (r.theme) s.theme = *r.theme;
     for (const auto& name : r.show) setOverlay(s.overlays, name, true);
     for (const auto& name : r.hide) setOverlay(s.overlays, name, false);
@@ -39,11 +41,12 @@ RenderSettings settingsFromLesson(const Lesson& lesson) {
 
 namespace {
 
-// The frames to draw: (time, file name, slowed?).
+// The frames to draw: (time, file name, slowed?, which camera).
 struct Frame {
     double time;
     std::string file;
     bool slow;
+    size_t camera = 0;  // index into FrameContext::cameras
 };
 
 std::string frameName(int k, const std::string& ext) {
@@ -60,9 +63,9 @@ std::vector<Frame> stillFrames(const std::string& still, const SimulationResult&
         for (size_t k = 0; k < r.collisions.size(); ++k) {
             const double t = r.collisions[k].time;
             const std::string tag = "impact" + std::to_string(k + 1);
-            out.push_back({t - dt, tag + "_before." + ext, false});
-            out.push_back({t, tag + "_at." + ext, false});
-            out.push_back({t + dt, tag + "_after." + ext, false});
+            out.push_back({t - dt, tag + "_before." + ext, false, k});
+            out.push_back({t, tag + "_at." + ext, false, k});
+            out.push_back({t + dt, tag + "_after." + ext, false, k});
         }
         return out;
     }
@@ -151,7 +154,7 @@ struct FrameContext {
     const Lesson& lesson;
     const SimulationResult& result;
     const Theme& theme;
-    const Camera& camera;
+    const std::vector<Camera>& cameras;
     const RenderSettings& settings;
 };
 
@@ -162,13 +165,15 @@ void writePngFrames(const FrameContext& f, const RenderJob& job, const std::vect
     const RenderSettings& s = f.settings;
     OffscreenContext gl(s.width, s.height);
     Canvas canvas(s.width, s.height, drawing.font());
-    const FramePainter painter(f.lesson, f.result, f.theme, f.camera, s);
+    std::vector<std::unique_ptr<FramePainter>> painters(f.cameras.size());  // made when first needed
     std::optional<VideoPipe> video;
     if (!job.video.empty()) video.emplace(job.video, s.width, s.height, s.fps);
     FrameWriter writer(s.width, s.height);
     std::vector<std::uint8_t> rgb;
     for (size_t k = 0; k < frames.size(); ++k) {
-        painter.paint(drawing, frames[k].time, frames[k].slow);
+        auto& painter = painters[frames[k].camera];
+        if (!painter) painter = std::make_unique<FramePainter>(f.lesson, f.result, f.theme, f.cameras[frames[k].camera], s);
+        painter->paint(drawing, frames[k].time, frames[k].slow);
         canvas.draw(drawing);
         gl.readRGB(rgb);
         if (video) video->write(rgb);
@@ -189,7 +194,7 @@ FigureFrame paintForPrint(const FrameContext& f, const Frame& frame, Drawing& dr
     double scale = 1;
     FigureFrame figure;
     for (int pass = 0; pass < 3; ++pass) {
-        FramePainter(f.lesson, f.result, sized, f.camera, s).paint(drawing, frame.time, frame.slow);
+        FramePainter(f.lesson, f.result, sized, f.cameras[frame.camera], s).paint(drawing, frame.time, frame.slow);
         figure = printFrame(drawing, *s.print);
         const double labelPt = sized.labelSize * s.height / 720.0 * drawing.font().emPerSize() * figure.unit;  // its em
         scale = std::clamp(scale * s.print->labelPt / labelPt, 0.75, 3.0);
@@ -202,13 +207,16 @@ FigureFrame paintForPrint(const FrameContext& f, const Frame& frame, Drawing& dr
 // SVG or PDF frames, written from the drawing as it is: no OpenGL.
 void writeVectorFrames(const FrameContext& f, const RenderJob& job, const std::vector<Frame>& frames,
                        const fs::path& dir, Drawing& drawing, std::vector<std::string>& files) {
-    const FramePainter painter(f.lesson, f.result, f.theme, f.camera, f.settings);
+    std::vector<std::unique_ptr<FramePainter>> painters(f.cameras.size());
     for (size_t k = 0; k < frames.size(); ++k) {
         FigureFrame figure;
         if (f.settings.print) {
             figure = paintForPrint(f, frames[k], drawing);
         } else {
-            painter.paint(drawing, frames[k].time, frames[k].slow);
+            auto& painter = painters[frames[k].camera];
+            if (!painter)
+                painter = std::make_unique<FramePainter>(f.lesson, f.result, f.theme, f.cameras[frames[k].camera], f.settings);
+            painter->paint(drawing, frames[k].time, frames[k].slow);
             figure = screenFrame(drawing);
         }
         files.push_back((dir / frames[k].file).string());
@@ -216,6 +224,39 @@ void writeVectorFrames(const FrameContext& f, const RenderJob& job, const std::v
         else writePdf(files.back(), drawing, figure);
         if (job.progress) job.progress(int(k + 1), int(frames.size()));
     }
+}
+
+// The cameras of the frames (Frame::camera picks one). A window given frames exactly that; framing
+// the motion, one camera for every frame; framing the impact, one per impact for `--still impact`
+// (its before, at and after share it), else one for the impacts in the range.
+std::vector<Camera> camerasFor(const Lesson& lesson, const SimulationResult& result, const RenderSettings& s,
+                               const RenderJob& job, const std::vector<double>& framed, std::vector<Frame>& frames) {
+    const bool impactStills = job.still && *job.still == "impact";
+    const Framing framing = s.frame.value_or(impactStills ? Framing::Impact : Framing::Motion);
+    if (framing == Framing::Impact && !s.camera && !result.collisions.empty()) {
+        if (impactStills) {
+            std::vector<Camera> out;
+            for (size_t k = 0; k < result.collisions.size(); ++k) out.push_back(frameImpacts(result, {k}, s.width, s.height));
+            return out;
+        }
+        std::vector<size_t> shown;
+        for (size_t k = 0; k < result.collisions.size(); ++k)
+            if (result.collisions[k].time >= s.from.value_or(-INFINITY) && result.collisions[k].time <= s.to.value_or(INFINITY))
+                shown.push_back(k);
+        if (shown.empty())
+            for (size_t k = 0; k < result.collisions.size(); ++k) shown.push_back(k);
+        for (Frame& f : frames) f.camera = 0;
+        return {frameImpacts(result, shown, s.width, s.height)};
+    }
+    for (Frame& f : frames) f.camera = 0;
+    std::vector<Vec2> alsoShown = JointPainter::fixedPoints(lesson);
+    Camera camera = frameMotion(result, framed, s.width, s.height, s.camera, alsoShown);
+    if (!s.camera && !lesson.settings.blows.empty()) {
+        // A blow's arrow is as long in pixels at any scale: framed once the scale is known.
+        for (const Vec2& p : JointPainter::blowArrowEnds(lesson, camera)) alsoShown.push_back(p);
+        camera = frameMotion(result, framed, s.width, s.height, s.camera, alsoShown);
+    }
+    return {camera};
 }
 
 }  // namespace
@@ -258,13 +299,7 @@ RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, co
             frames.push_back({tl.times[k], frameName(int(k), job.format), slow});
         }
     }
-    std::vector<Vec2> alsoShown = JointPainter::fixedPoints(lesson);
-    Camera camera = frameMotion(result, framed, s.width, s.height, s.camera, alsoShown);
-    if (!s.camera && !lesson.settings.blows.empty()) {
-        // A blow's arrow is as long in pixels at any scale: framed once the scale is known.
-        for (const Vec2& p : JointPainter::blowArrowEnds(lesson, camera)) alsoShown.push_back(p);
-        camera = frameMotion(result, framed, s.width, s.height, s.camera, alsoShown);
-    }
+    const std::vector<Camera> cameras = camerasFor(lesson, result, s, job, framed, frames);
 
     RenderSummary summary;
     summary.width = s.width;
@@ -277,7 +312,7 @@ RenderSummary renderLesson(const Lesson& lesson, const RenderSettings& given, co
     const OutputFolder out = OutputFolder::prepare(job.outDir, job.still.has_value(), job.format);
     try {
         Drawing drawing(s.width, s.height, font);
-        const FrameContext ctx{lesson, result, theme, camera, s};
+        const FrameContext ctx{lesson, result, theme, cameras, s};
         if (job.format == "png") writePngFrames(ctx, job, frames, out.dir, drawing, summary.files);
         else writeVectorFrames(ctx, job, frames, out.dir, drawing, summary.files);
     } catch (...) {
