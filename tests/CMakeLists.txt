@@ -60,7 +60,7 @@ doctest_discover_tests(cli_tests)
 
 # The renderer: real frames (small), checked for what they must show.
 add_executable(render_tests main.cpp test_render.cpp test_render_joints.cpp test_chart.cpp test_render_range.cpp
-  test_render_overlays.cpp test_vector.cpp)
+  test_render_overlays.cpp test_vector.cpp test_labels.cpp)
 pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
 find_package(EXPAT REQUIRED)  # parses the SVG the tests check, independently of the writer
 target_link_libraries(render_tests PRIVATE impulse_render doctest::doctest PkgConfig::STB_TESTS EXPAT::EXPAT)

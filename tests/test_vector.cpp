@@ -21,6 +21,7 @@
 #include "render/font_atlas.hpp"
 #include "render/pdf_writer.hpp"
 #include "render/render_job.hpp"
+#include "render/render_settings.hpp"
 #include "render/svg_writer.hpp"
 #include "render/theme.hpp"
 #include "cli_support.hpp"
@@ -226,6 +227,44 @@ TEST_CASE("SVG and PNG of the same still show the same bodies, labels and arrows
         CHECK(matching >= 2);
     }
     CHECK(boxes == 2);
+}
+
+TEST_CASE("SVG and PNG of a crowded still place every label alike (7.2 at its impact, every overlay on)") {
+    // One Drawing per frame, its labels placed before either back end sees it: each SVG <text>
+    // (its top-left from the baseline less the font's ascent, its measured width) holds, in the
+    // PNG, pixels of its own colour. With every overlay on, most labels are moved by the placer,
+    // so a back end that placed them on its own would miss.
+    const Lesson lesson = loadLesson(kLessons + "/7.2-spinning-boxes.toml");
+    RenderSettings s = settingsFromLesson(lesson);
+    for (const std::string& name : lessonOverlayNames()) REQUIRE(setOverlay(s.overlays, name, true));
+    const Scratch scratch("vector-same-labels");
+    const RenderSummary png = renderStill(lesson, s, scratch.dir, "impact", "png");
+    const RenderSummary svgRun = renderStill(lesson, s, scratch.dir, "impact", "svg");
+    REQUIRE(png.files.size() == 3);
+    REQUIRE(svgRun.files.size() == 3);
+    const Image img = loadPng(png.files[1]);  // impact1_at
+    const ParsedSvg svg = parseSvg(fileText(svgRun.files[1]));
+    REQUIRE(svg.wellFormed);
+    const Theme theme = loadTheme("light");
+    const FontAtlas font(theme.fontPath, 48.0f, false);
+    int texts = 0, found = 0;
+    for (const SvgElement& e : svg.elements) {
+        if (e.name != "text" || e.attributes.count("transform")) continue;  // the chart's turned y label aside
+        const double emPx = std::stod(e.attributes.at("font-size")), size = emPx / font.emPerSize();
+        const double x = std::stod(e.attributes.at("x")), top = std::stod(e.attributes.at("y")) - font.ascent() * size / font.bakeSize();
+        const double w = std::stod(e.attributes.at("textLength")), h = font.lineHeight() * size / font.bakeSize();
+        const impulse_tests::Rgb colour = hexRgb(e.attributes.at("fill"));
+        ++texts;
+        int best = 1 << 20;
+        for (int py = int(top); py < int(top + h); ++py)
+            for (int px = int(x); px < int(x + w); ++px)
+                if (img.inside(px, py)) best = std::min(best, impulse_tests::distance(img.raw(px, py), colour));
+        CAPTURE(e.text);
+        CHECK(best <= 90);
+        found += best <= 90;
+    }
+    CHECK(texts >= 20);
+    CHECK(found == texts);
 }
 
 TEST_CASE("an SVG still needs no OpenGL context and a PDF figure is a one-page PDF sized for print") {
