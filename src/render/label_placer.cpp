@@ -179,14 +179,15 @@ Vec2 nearestIn(const PixelBox& b, const Vec2& p) { return Vec2(std::clamp(p.x(),
 Vec2 placeOne(const Drawing& d, const LabelRequest& r, const Block& block, const Obstacles& o, double scale) {
     const Vec2 toward = r.preferred + 0.5 * block.size - r.names.centre();
     const double start = toward.norm() > 1e-9 ? std::atan2(toward.y(), toward.x()) : -0.5 * M_PI;
-    constexpr int kDirections = 16, kRings = 16;
+    constexpr int kDirections = 16, kRings = 24;
     std::vector<Vec2> candidates{r.preferred};
     for (int ring = 0; ring < kRings; ++ring)
         for (int k = 0; k < kDirections; ++k) {
             // The painter's side first, then alternately either side of it.
             const int step = (k + 1) / 2 * (k % 2 ? 1 : -1);
             const double a = start + step * 2 * M_PI / kDirections;
-            const double gap = scale * 4 + ring * std::max(0.6 * block.size.y(), 8 * scale);
+            // Rings further apart the further out: the last is about a frame's height away at 720 lines.
+            const double gap = scale * 4 + ring * (1 + ring / 6.0) * std::max(0.6 * block.size.y(), 8 * scale);
             candidates.push_back(besideAlong(r.names, block.size, Vec2(std::cos(a), std::sin(a)), gap));
         }
     Vec2 bestFree = r.preferred, bestAny = r.preferred;
