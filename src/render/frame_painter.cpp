@@ -322,6 +322,7 @@ void FramePainter::labels(Drawing& c, const std::vector<Body>& state) const {
             if (result_.models.rotation) data.utf8 += "   ω = " + sig3(b.angularVelocity) + " rad/s";
         }
         LabelRequest r{{name}, Vec2::Zero(), bodyBox(b, int(i)), theme_.background};
+        if (!r.names.overlaps(frame)) continue;  // out of view: a label pulled into the frame would name nothing there
         if (!data.utf8.empty()) r.lines.push_back(data);
         const Vec2 s1 = c.measure(name.utf8, size), s2 = data.utf8.empty() ? Vec2(0, 0) : c.measure(data.utf8, data.size);
         const Vec2 block(std::max(s1.x(), s2.x()), s1.y() + s2.y());

@@ -155,7 +155,7 @@ Block blockOf(const Drawing& d, const LabelRequest& r) {
     return b;
 }
 
-// The plate around a block at `topLeft` (as plateText draws it: 3 px either side, 1 above and below).
+// The plate around a block at `topLeft`: 3 px either side, 1 above and below (as plates always were).
 PixelBox plateBox(const Vec2& topLeft, const Vec2& size) {
     return {topLeft.x() - 3, topLeft.y() - 1, topLeft.x() + size.x() + 3, topLeft.y() + size.y() + 1};
 }
