@@ -67,11 +67,21 @@ inline RowBias rowBias(double sep, const ContactConstraint& c, const ContactSolv
             c.softness.impulseScale};
 }
 
-// The block solve of a two-point contact's normal rows (Box2D 2.4's block solver, with the soft
-// step's scaling): x = lambda - massScale K^-1 (vn + bias) - impulseScale lambda, taken when both
-// points are in the same regime (both speculative, or both overlapping), K is well conditioned,
-// and both impulses come out pushing (x >= 0); otherwise false, and the points are solved one by
-// one. Updates the velocities in place.
+// The block solve of a two-point contact's normal rows: Box2D 2.4's block solver (the 2x2 linear
+// complementarity problem solved by enumerating its four cases) with the soft step's scaling per
+// row. With K the 2x2 effective-mass matrix, vn the normal velocities and b the rows' biases, a
+// row that pushes gets the soft update x_i = (1 - impulseScale_i) lambda_i - massScale_i d_i,
+// where d solves K d = vn + b over the pushing rows; a row that does not push gets x_i = 0 and
+// must be left separating (vn_i + b_i >= 0 once the other row's change is in). The cases, in
+// Box2D's order: both push; only point 1; only point 2; neither. For a rigid row
+// (massScale 1, impulseScale 0) this is the exact LCP, which has exactly one solution: so two
+// points mirrored about the centre get mirrored impulses, where solving them one after the other
+// (or falling back to it on a round-off case) gives one point the other's impulse first and
+// leans the body, which then walks sideways. The same holds with one point speculative (apart)
+// and one overlapping (a box tilted by a hair): each row keeps its own bias and scaling.
+// Returns false only when K is too badly conditioned for a 2x2 solve (the two points nearly
+// one), or no case fits (the soft scaling makes the problem not quite an LCP): then the points
+// are solved one by one. Updates the velocities in place.
 bool solveBlock(ContactConstraint& c, const SolverBody& A, const SolverBody& B, const ContactSolveSettings& s,
                 bool useBias, double (&v)[6], double dCentres) {
     double &vAx = v[0], &vAy = v[1], &wA = v[2], &vBx = v[3], &vBy = v[4], &wB = v[5];
@@ -80,24 +90,41 @@ bool solveBlock(ContactConstraint& c, const SolverBody& A, const SolverBody& B, 
     const double mB = B.invMass, iB = s.rotation ? B.invI : 0.0;
     ContactPointConstraint& p1 = c.points[0];
     ContactPointConstraint& p2 = c.points[1];
-    const double sep1 = currentSeparation(A, B, p1, dCentres), sep2 = currentSeparation(A, B, p2, dCentres);
-    if ((sep1 > 0) != (sep2 > 0)) return false;  // one speculative, one overlapping: not one regime
-    const RowBias r1 = rowBias(sep1, c, s, useBias), r2 = rowBias(sep2, c, s, useBias);
-    const double massScale = r1.massScale, impulseScale = r1.impulseScale;  // the same for both in one regime
+    const RowBias r1 = rowBias(currentSeparation(A, B, p1, dCentres), c, s, useBias);
+    const RowBias r2 = rowBias(currentSeparation(A, B, p2, dCentres), c, s, useBias);
     const double k11 = mA + mB + iA * p1.rnA * p1.rnA + iB * p1.rnB * p1.rnB;
     const double k22 = mA + mB + iA * p2.rnA * p2.rnA + iB * p2.rnB * p2.rnB;
     const double k12 = mA + mB + iA * p1.rnA * p2.rnA + iB * p1.rnB * p2.rnB;
     const double det = k11 * k22 - k12 * k12;
     if (!(k11 * k11 < 1000 * det)) return false;  // the two rows are nearly one: solve them one by one
+    const double l1 = p1.normalImpulse, l2 = p2.normalImpulse;
     const double vn1 = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * p1.rnB - wA * p1.rnA;
     const double vn2 = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * p2.rnB - wA * p2.rnA;
     const double b1 = vn1 + r1.bias, b2 = vn2 + r2.bias;
-    // K^-1 b for the 2x2 system.
-    const double d1 = (k22 * b1 - k12 * b2) / det, d2 = (k11 * b2 - k12 * b1) / det;
-    const double x1 = p1.normalImpulse - massScale * d1 - impulseScale * p1.normalImpulse;
-    const double x2 = p2.normalImpulse - massScale * d2 - impulseScale * p2.normalImpulse;
-    if (!(x1 >= 0 && x2 >= 0)) return false;
-    const double j1 = x1 - p1.normalImpulse, j2 = x2 - p2.normalImpulse;
+    double x1 = -1, x2 = -1;
+    // Case 1, both push: d = K^-1 b.
+    {
+        const double d1 = (k22 * b1 - k12 * b2) / det, d2 = (k11 * b2 - k12 * b1) / det;
+        x1 = (1 - r1.impulseScale) * l1 - r1.massScale * d1;
+        x2 = (1 - r2.impulseScale) * l2 - r2.massScale * d2;
+    }
+    if (!(x1 >= 0 && x2 >= 0)) {
+        // Case 2, only point 1 pushes: point 2's impulse is taken back (its change -l2 moves
+        // row 1 by -k12 l2), then row 1 alone; point 2 must then be left separating.
+        x2 = 0;
+        x1 = (1 - r1.impulseScale) * l1 - r1.massScale * (b1 - k12 * l2) / k11;
+        if (!(x1 >= 0 && b2 + k12 * (x1 - l1) - k22 * l2 >= 0)) {
+            // Case 3, only point 2 pushes.
+            x1 = 0;
+            x2 = (1 - r2.impulseScale) * l2 - r2.massScale * (b2 - k12 * l1) / k22;
+            if (!(x2 >= 0 && b1 + k12 * (x2 - l2) - k11 * l1 >= 0)) {
+                // Case 4, neither pushes: both must be left separating.
+                x2 = 0;
+                if (!(b1 - k11 * l1 - k12 * l2 >= 0 && b2 - k12 * l1 - k22 * l2 >= 0)) return false;
+            }
+        }
+    }
+    const double j1 = x1 - l1, j2 = x2 - l2;
     p1.normalImpulse = x1, p2.normalImpulse = x2;
     p1.maxNormalImpulse = std::max(p1.maxNormalImpulse, j1);
     p2.maxNormalImpulse = std::max(p2.maxNormalImpulse, j2);
@@ -162,7 +189,7 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
         // Displacement of the centres since the start of the step, along n.
         const double dCentres = (B.dp.x() - A.dp.x()) * nx + (B.dp.y() - A.dp.y()) * ny;
         bool pushed = false;
-        // Two points pushing in the same regime are solved together (block solve): the 2x2
+        // A two-point contact's normal rows are solved together (block solve): the 2x2
         // effective-mass matrix K gives both impulses from one velocity state, so neither point
         // is solved with the other's impulse already in. A fixed order would lean a box resting
         // flat, which then spins or slides.
@@ -170,9 +197,10 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
         bool blocked = false;
         if (c.pointCount == 2) {
             double v[6] = {vAx, vAy, wA, vBx, vBy, wB};
+            const double before1 = c.points[0].normalImpulse, before2 = c.points[1].normalImpulse;
             if ((blocked = solveBlock(c, A, B, s, useBias, v, dCentres))) {
                 vAx = v[0], vAy = v[1], wA = v[2], vBx = v[3], vBy = v[4], wB = v[5];
-                pushed = true;
+                pushed = c.points[0].normalImpulse != before1 || c.points[1].normalImpulse != before2;
             }
         }
         for (int k = 0; k < (blocked ? 0 : c.pointCount); ++k) {
