@@ -67,6 +67,7 @@ std::vector<Body> runSteps(std::vector<Body> bodies, const WorldSettings& w, con
 // A box of mass `heavy` resting on a 1 kg box on the floor, both 1 m, friction 0.6.
 struct StackOutcome {
     double sideways, tilt, sink;
+    double bounce;  // m/s, the heavy box's fastest vertical speed in the last second
 };
 StackOutcome heavyOnLight(double heavy, const SteppedSettings& s) {
     const std::vector<Body> start = {makeStaticBody(Box{10, 1}, Vec2(0, -0.5), 0),
@@ -76,8 +77,15 @@ StackOutcome heavyOnLight(double heavy, const SteppedSettings& s) {
     w.gravity = kG;
     w.friction = 0.6;
     w.restitution = 0;
-    const std::vector<Body> end = runSteps(start, w, s, long(10 * s.rate));
-    return {std::abs(end[2].position.x()), std::abs(end[2].angle), start[2].position.y() - end[2].position.y()};
+    SteppedWorld world(start, w, s);
+    const long steps = long(10 * s.rate);
+    double bounce = 0;
+    for (long k = 0; k < steps; ++k) {
+        REQUIRE(world.step());
+        if (k >= steps - long(s.rate)) bounce = std::max(bounce, std::abs(world.bodies()[2].velocity.y()));
+    }
+    const std::vector<Body>& end = world.bodies();
+    return {std::abs(end[2].position.x()), std::abs(end[2].angle), start[2].position.y() - end[2].position.y(), bounce};
 }
 
 }  // namespace
@@ -99,6 +107,22 @@ TEST_CASE("stability: stepped: a heavy box on a light one stands for 10 s at 60 
                "x " + sci(o.sideways) + " m, tilt " + sci(o.tilt) + " rad, sink " + sci(o.sink) + " m",
                ratio == 1000 ? "fails within 0.2 s at 60 Hz (needs 64+ iterations or 240 Hz)" : "");
     }
+}
+
+TEST_CASE("stability: stepped: a heavy box on a light one comes to rest at every mass ratio from 1:1 to 1000:1") {
+    // At rest the boxes do not move: the heavy box's vertical speed over the last of 10 s stays
+    // under 1 cm/s. With the whole overlap pushed out and Box2D v3's damping ratio 10, the stack
+    // bounced without end at 30:1 to 300:1 (0.45 m/s at 100:1, measured).
+    double worst = 0;
+    for (double ratio : {1.0, 3.0, 10.0, 30.0, 50.0, 70.0, 100.0, 150.0, 200.0, 300.0, 500.0, 700.0, 1000.0}) {
+        const StackOutcome o = heavyOnLight(ratio, SteppedSettings{});
+        CAPTURE(ratio);
+        CHECK(o.bounce < 0.01);
+        CHECK(o.sideways < 0.05);
+        worst = std::max(worst, o.bounce);
+    }
+    figure("heavy box on a light one, 13 ratios 1:1 to 1000:1 (stepped, 60 Hz, defaults)",
+           "at rest: vertical speed in the last second < 0.01 m/s", "largest " + sci(worst) + " m/s", "");
 }
 
 TEST_CASE("stability: stepped: two-body impacts at mass ratios 1e6:1 and 1:1e6 match the closed form to 1e-9") {

@@ -174,7 +174,7 @@ TEST_CASE("stepped: a box sliding with friction stops after v0^2 / (2 mu g)") {
     CHECK_NEAR(box.position.x(), v0 * v0 / (2 * mu * g), 0.05);
     CHECK_NEAR(box.velocity.norm(), 0.0, 1e-3);
     // It slides and does not tip: friction at the base leans the box onto its front edge, which
-    // the soft contact lets sink by a fraction of the slop (measured 0.0016 rad; bound 0.005).
+    // the soft contact lets sink a little (measured 0.0016 rad with a slop in the push-out; bound 0.005).
     CHECK_NEAR(box.angle, 0.0, 5e-3);
 }
 
@@ -187,6 +187,17 @@ TEST_CASE("stepped: a pyramid of 15 boxes stands for 10 s at 60 Hz") {
         CHECK(std::abs(end[i].position.y() - scene.bodies[i].position.y()) < 0.05);  // soft contacts settle a little
         CHECK(std::abs(end[i].angle) < 0.01);
     }
+}
+
+TEST_CASE("stepped: the bench's pyramid of 210 boxes drifts no more than Box2D v3's 0.030 m in 10 s") {
+    // The reference: Box2D v3 (4 sub-steps, its defaults) on the same scene drifts 0.030 m
+    // (anchors/box2d-v3's v3bench, docs/FACTS). With a slop in the push-out every one of the 21
+    // contacts of a column sank to the slop's edge: 0.157 m.
+    const Scene scene = pyramid(20, 10);
+    const std::vector<Body> end = run(scene, SteppedSettings{}, 600);
+    double drift = 0;
+    for (size_t i = 1; i < end.size(); ++i) drift = std::max(drift, (end[i].position - scene.bodies[i].position).norm());
+    CHECK(drift <= 0.030);
 }
 
 TEST_CASE("stepped: the sort-and-sweep broad phase finds exactly the overlapping pairs") {

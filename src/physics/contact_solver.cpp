@@ -56,15 +56,17 @@ inline double currentSeparation(const SolverBody& A, const SolverBody& B, const 
 
 // How a normal row is solved at separation sep: a speculative point (still apart) may close the
 // gap within this sub-step and no more, rigidly; an overlapping one, with the bias on, is pushed
-// out softly (at most pushoutSpeed) beyond the slop; without the bias (relax) it is rigid.
+// out softly (at most pushoutSpeed); without the bias (relax) it is rigid. As in Box2D v3 the
+// whole overlap is pushed out, with no slop left alone: a slop lets every resting contact sink
+// to its edge (a pyramid 20 boxes high sank 0.157 m, 21 contacts times the 7 mm slop), where
+// without it a contact sinks only by its spring's give under the load (0.012 m).
 struct RowBias {
     double bias = 0, massScale = 1, impulseScale = 0;
 };
 inline RowBias rowBias(double sep, const ContactConstraint& c, const ContactSolveSettings& s, bool useBias) {
     if (sep > 0) return {sep * s.invH, 1, 0};
     if (!useBias) return {};
-    return {std::max(c.softness.biasRate * std::min(0.0, sep + s.linearSlop), -s.pushoutSpeed), c.softness.massScale,
-            c.softness.impulseScale};
+    return {std::max(c.softness.biasRate * sep, -s.pushoutSpeed), c.softness.massScale, c.softness.impulseScale};
 }
 
 // The block solve of a two-point contact's normal rows: Box2D 2.4's block solver (the 2x2 linear

@@ -71,7 +71,6 @@ struct ContactConstraint {
 struct ContactSolveSettings {
     double invH = 0;            // 1 / sub-step
     double pushoutSpeed = 3;    // m/s, fastest the bias pushes an overlap out
-    double linearSlop = 0.005;  // m, overlap left alone
     bool friction = false;
     bool rotation = true;       // spin terms (off for frictionless circles: the arm lies along n)
     // Solve a two-point contact's points last-first. Alternated from pass to pass, so that

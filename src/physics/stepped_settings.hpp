@@ -44,9 +44,14 @@ struct SteppedSettings {
     // Soft contact (Box2D v3's soft step): the position error is pushed out as a damped spring
     // of this stiffness (capped at a quarter of the sub-step rate so it stays stable) and damping
     // ratio, at most pushoutSpeed fast, so overlaps never explode out. Box2D v3 uses 30 Hz; at 60 Hz
-    // a pile 40 balls deep sinks into itself by under 2 cm instead of 7.
+    // a pile 40 balls deep sinks into itself by under 2 cm instead of 7. The whole overlap is
+    // pushed out (no slop): then a damping ratio of 10 (Box2D v3's), set per unit of the lighter
+    // body's mass, holds a heavy box on a light one in a sustained bounce at 30:1 to 300:1 (up
+    // to 0.45 m/s at 100:1, the one velocity iteration leaving the chain unconverged while the
+    // damper ties the light box to the heavy one); 4 to 5 damps every ratio from 1:1 to 1000:1
+    // (2 lets 700:1 through, 7 bounces at 30:1 to 150:1: tests/test_stability_stepped.cpp).
     double contactHertz = 60;
-    double dampingRatio = 10;
+    double dampingRatio = 5;
     double pushoutSpeed = 3;  // m/s
     // Soft joints (pins, ropes, welds): their position error is pulled out as a damped spring of
     // this stiffness, capped at an eighth of the sub-step rate (unset: the cap itself), and this

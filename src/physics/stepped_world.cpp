@@ -139,7 +139,6 @@ bool SteppedWorld::advance(double dt, double end) {
     ContactSolveSettings solve;
     solve.invH = 1 / hs;
     solve.pushoutSpeed = settings_.pushoutSpeed;
-    solve.linearSlop = slop_;
     solve.friction = models_.friction;
     solve.rotation = models_.rotation;
     // The joints' spring, at most an eighth of the sub-step rate as Box2D v3 caps it (stiffer
