@@ -55,7 +55,7 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
         for (std::int64_t x = x0; x <= x1; ++x)
             for (std::int64_t y = y0; y <= y1; ++y) entries_.push_back({x, y, i});
     }
-    std::sort(entries_.begin(), entries_.end());
+    sortEntries();
     // Pairs within each cell. A pair sharing several cells is reported only in the cell that
     // holds the corner (max of the two lower x, max of the two lower y) of their overlap.
     for (size_t begin = 0; begin < entries_.size();) {
@@ -85,7 +85,42 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
             consider(L, i);
         }
     }
-    std::sort(pairs.begin(), pairs.end());
+    sortPairs(pairs);
+}
+
+// The entries in (cell x, cell y, body) order. They were listed body by body, so a stable
+// counting sort on the cell alone gives that order in O(n + cells) where std::sort took
+// O(n log n) (a tenth of a 1000-ball pour's step, profiled). The cells span a box as large as
+// the scene over the largest moving body; when that box holds many more cells than there are
+// entries (bodies spread far apart), the comparison sort is cheaper.
+void BroadPhase::sortEntries() {
+    std::int64_t xMax = 0, yMax = 0;
+    for (const Entry& e : entries_) xMax = std::max(xMax, e.x), yMax = std::max(yMax, e.y);
+    const double cells = double(xMax + 1) * double(yMax + 1);
+    if (cells > 4.0 * double(entries_.size()) + 1024) {
+        std::sort(entries_.begin(), entries_.end());
+        return;
+    }
+    const std::int64_t rows = yMax + 1;
+    cellStart_.assign(size_t(cells) + 1, 0);
+    for (const Entry& e : entries_) ++cellStart_[size_t(e.x * rows + e.y) + 1];
+    for (size_t k = 1; k < cellStart_.size(); ++k) cellStart_[k] += cellStart_[k - 1];
+    sorted_.resize(entries_.size());
+    for (const Entry& e : entries_) sorted_[cellStart_[size_t(e.x * rows + e.y)]++] = e;
+    std::swap(entries_, sorted_);
+}
+
+// The pairs in (i, j) order: a stable counting sort on i, then each i's few partners sorted
+// by insertion (a wall's are already in order: they were found body by body).
+void BroadPhase::sortPairs(std::vector<std::pair<int, int>>& pairs) {
+    pairStart_.assign(size_t(bodies_) + 1, 0);
+    for (const auto& p : pairs) ++pairStart_[size_t(p.first) + 1];
+    for (size_t k = 1; k < pairStart_.size(); ++k) pairStart_[k] += pairStart_[k - 1];
+    sortedPairs_.resize(pairs.size());
+    for (const auto& p : pairs) sortedPairs_[pairStart_[size_t(p.first)]++] = p;
+    for (size_t k = 1; k < sortedPairs_.size(); ++k)
+        for (size_t m = k; m > 0 && sortedPairs_[m] < sortedPairs_[m - 1]; --m) std::swap(sortedPairs_[m], sortedPairs_[m - 1]);
+    std::swap(pairs, sortedPairs_);
 }
 
 void BroadPhase::query(const Aabb& box, std::vector<int>& out) const {

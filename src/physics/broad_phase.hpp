@@ -46,7 +46,12 @@ private:
         int body;
         bool operator<(const Entry& o) const { return x < o.x || (x == o.x && (y < o.y || (y == o.y && body < o.body))); }
     };
+    void sortEntries();
+    void sortPairs(std::vector<std::pair<int, int>>& pairs);
     std::vector<Entry> entries_;  // kept between calls: no allocation once grown
+    std::vector<Entry> sorted_;
+    std::vector<size_t> cellStart_, pairStart_;
+    std::vector<std::pair<int, int>> sortedPairs_;
     std::vector<int> large_;
     std::vector<std::pair<std::int64_t, std::int64_t>> firstCell_;  // per body: the cell of its lower corner
 };

@@ -81,9 +81,8 @@ inline RowBias rowBias(double sep, const ContactConstraint& c, const ContactSolv
 // (or falling back to it on a round-off case) gives one point the other's impulse first and
 // leans the body, which then walks sideways. The same holds with one point speculative (apart)
 // and one overlapping (a box tilted by a hair): each row keeps its own bias and scaling.
-// Returns false only when K is too badly conditioned for a 2x2 solve (the two points nearly
-// one), or no case fits (the soft scaling makes the problem not quite an LCP): then the points
-// are solved one by one. Updates the velocities in place.
+// Returns false only when no case fits (the soft scaling makes the problem not quite an LCP):
+// then the points are solved one by one. Updates the velocities in place.
 bool solveBlock(ContactConstraint& c, const SolverBody& A, const SolverBody& B, const ContactSolveSettings& s,
                 bool useBias, double (&v)[6], double dCentres) {
     double &vAx = v[0], &vAy = v[1], &wA = v[2], &vBx = v[3], &vBy = v[4], &wB = v[5];
@@ -94,11 +93,7 @@ bool solveBlock(ContactConstraint& c, const SolverBody& A, const SolverBody& B, 
     ContactPointConstraint& p2 = c.points[1];
     const RowBias r1 = rowBias(currentSeparation(A, B, p1, dCentres), c, s, useBias);
     const RowBias r2 = rowBias(currentSeparation(A, B, p2, dCentres), c, s, useBias);
-    const double k11 = mA + mB + iA * p1.rnA * p1.rnA + iB * p1.rnB * p1.rnB;
-    const double k22 = mA + mB + iA * p2.rnA * p2.rnA + iB * p2.rnB * p2.rnB;
-    const double k12 = mA + mB + iA * p1.rnA * p2.rnA + iB * p1.rnB * p2.rnB;
-    const double det = k11 * k22 - k12 * k12;
-    if (!(k11 * k11 < 1000 * det)) return false;  // the two rows are nearly one: solve them one by one
+    const double k11 = c.k11, k12 = c.k12, k22 = c.k22;
     const double l1 = p1.normalImpulse, l2 = p2.normalImpulse;
     const double vn1 = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * p1.rnB - wA * p1.rnA;
     const double vn2 = (vBx - vAx) * nx + (vBy - vAy) * ny + wB * p2.rnB - wA * p2.rnA;
@@ -106,7 +101,7 @@ bool solveBlock(ContactConstraint& c, const SolverBody& A, const SolverBody& B, 
     double x1 = -1, x2 = -1;
     // Case 1, both push: d = K^-1 b.
     {
-        const double d1 = (k22 * b1 - k12 * b2) / det, d2 = (k11 * b2 - k12 * b1) / det;
+        const double d1 = (k22 * b1 - k12 * b2) * c.invDet, d2 = (k11 * b2 - k12 * b1) * c.invDet;
         x1 = (1 - r1.impulseScale) * l1 - r1.massScale * d1;
         x2 = (1 - r2.impulseScale) * l2 - r2.massScale * d2;
     }
@@ -157,6 +152,18 @@ void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector
             cp.relativeVelocity = relativeVelocity(A, B, cp).dot(c.normal);
             if (!warmStart) cp.normalImpulse = cp.tangentImpulse = 0;
         }
+        c.block = false;
+        if (c.pointCount == 2) {
+            const double mA = A.invMass, iA = rotation ? A.invI : 0.0;
+            const double mB = B.invMass, iB = rotation ? B.invI : 0.0;
+            const ContactPointConstraint &p1 = c.points[0], &p2 = c.points[1];
+            c.k11 = mA + mB + iA * p1.rnA * p1.rnA + iB * p1.rnB * p1.rnB;
+            c.k22 = mA + mB + iA * p2.rnA * p2.rnA + iB * p2.rnB * p2.rnB;
+            c.k12 = mA + mB + iA * p1.rnA * p2.rnA + iB * p1.rnB * p2.rnB;
+            const double det = c.k11 * c.k22 - c.k12 * c.k12;
+            c.block = c.k11 * c.k11 < 1000 * det;  // else the two rows are nearly one
+            c.invDet = c.block ? 1 / det : 0.0;
+        }
     }
 }
 
@@ -197,7 +204,7 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
         // flat, which then spins or slides.
         // (The velocities go in and out by copy, so that the locals above stay in registers.)
         bool blocked = false;
-        if (c.pointCount == 2) {
+        if (c.block) {
             double v[6] = {vAx, vAy, wA, vBx, vBy, wB};
             const double before1 = c.points[0].normalImpulse, before2 = c.points[1].normalImpulse;
             if ((blocked = solveBlock(c, A, B, s, useBias, v, dCentres))) {

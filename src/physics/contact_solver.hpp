@@ -66,6 +66,11 @@ struct ContactConstraint {
     int pointCount = 0;
     std::array<ContactPointConstraint, 2> points{};
     Softness softness;
+    // Two points: the 2x2 effective-mass matrix K of the normal rows and 1 / det K, fixed for
+    // the step (the arms are); block = false when K is too badly conditioned for the block
+    // solve (the two points nearly one), which then solves them one by one.
+    double k11 = 0, k12 = 0, k22 = 0, invDet = 0;
+    bool block = false;
 };
 
 struct ContactSolveSettings {

@@ -383,13 +383,8 @@ void SteppedWorld::updateContacts() {
     // coming from apart, which are impacts unless they run into a marked body (below).
     std::vector<char>& inContact = inContact_;
     inContact.assign(bodies_.size(), 0);
-    struct Approach {
-        size_t pair;
-        Manifold m;
-        double margin;
-        bool atStart;  // touching already, met right at the end of the last step
-    };
-    std::vector<Approach> approaching;
+    std::vector<Approach>& approaching = approaching_;  // kept between steps: no allocation once grown
+    approaching.clear();
     for (size_t pair = 0; pair < pairs_.size(); ++pair) {
         const auto [a, b] = pairs_[pair];
         // Speculative margin: the most the pair can close in one step.
@@ -530,7 +525,7 @@ void SteppedWorld::resolveImpacts() {
         record.time = time_ + e.t;
         record.body1 = e.a;
         record.body2 = e.b;
-        impacts_.push_back(record);
+        impacts_.push_back(std::move(record));  // moved, not copied: a record is 1.6 kB
         setVirtualStart(e.a, A, e.t);
         setVirtualStart(e.b, B, e.t);
         for (int body : {e.a, e.b}) version[body] += bodies_[body].isStatic ? 0 : 1;  // a wall stays put

@@ -140,6 +140,13 @@ private:
     std::vector<char> pairHasContact_;  // per candidate pair: has a soft contact this step
     std::vector<char> inContact_;       // per body: a moving body with a lasting contact this step
     std::vector<int> nearby_;           // resolveImpacts' broad-phase query
+    struct Approach {                   // a pair apart at the step's start (updateContacts)
+        size_t pair;
+        Manifold m;
+        double margin;
+        bool atStart;  // touching already, met right at the end of the last step
+    };
+    std::vector<Approach> approaching_;
     std::vector<ContactConstraint> contacts_, previous_;
     std::vector<SolverBody> solver_;
     std::vector<ImpactEvent> impactEvents_;
