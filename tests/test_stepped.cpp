@@ -200,6 +200,28 @@ TEST_CASE("stepped: the bench's pyramid of 210 boxes drifts no more than Box2D v
     CHECK(drift <= 0.030);
 }
 
+TEST_CASE("stepped: a ball landing plastically on a floor with friction is one impact, at sqrt(2 g h)") {
+    // The plastic, frictional impact leaves the ball closing on the floor at round-off speed
+    // (1e-30 m/s) and gravity brings it back at once: that is resting, not another impact. It
+    // was resolved again until the step's guard (64 per body) stopped it: 192 records here.
+    const double g = 10, h = 0.75;
+    std::vector<Body> bodies = {makeStaticBody(Box{14, 1}, Vec2(6, -0.5), 0),
+                                makeDynamicBody(Circle{0.25}, 1.0, Vec2(0.6, 0.25 + h), 0, Vec2::Zero(), 0)};
+    WorldSettings w;
+    w.gravity = Vec2(0, -g);
+    w.friction = 0.6;
+    w.restitution = 0;
+    SteppedWorld world(bodies, w, SteppedSettings{});
+    std::vector<CollisionRecord> impacts;
+    for (int k = 0; k < 60; ++k) {
+        REQUIRE(world.step());
+        impacts.insert(impacts.end(), world.lastImpacts().begin(), world.lastImpacts().end());
+    }
+    REQUIRE(impacts.size() == 1);
+    CHECK(impacts[0].points[0].vn == doctest::Approx(std::sqrt(2 * g * h)).epsilon(1e-9));
+    CHECK(impacts[0].time == doctest::Approx(std::sqrt(2 * h / g)).epsilon(1e-9));
+}
+
 TEST_CASE("stepped: the sort-and-sweep broad phase finds exactly the overlapping pairs") {
     std::mt19937 random(7);
     std::uniform_real_distribution<double> place(0, 20), size(0.1, 2);

@@ -63,6 +63,7 @@ SteppedWorld::SteppedWorld(std::vector<Body> bodies, const WorldSettings& world,
         isStatic_.push_back(b.isStatic);
         if (!b.isStatic) smallest = std::min(smallest, radius_.back());
     }
+    sceneSize_ = sceneSize(bodies_);
     slop_ = settings_.linearSlop.value_or(std::isfinite(smallest) ? 0.01 * smallest : 0.005);
     threshold_ = settings_.restitutionThreshold.value_or(2 * gravity_.norm() * h_);
     boxes_.resize(bodies_.size());
@@ -313,6 +314,15 @@ double SteppedWorld::closingOverStep(int a, int b, double dt) const {
                         radius_[b], gravityOn(b), dt);
 }
 
+// Relative speeds below this are round-off (m/s): 1e-9 of the pair's own speeds at the instant,
+// never below 1e-9 of sqrt(|g| L) for the scene's size L (world.cpp's pairVelocityTolerance).
+double SteppedWorld::approachTolerance(const Body& A, int a, const Body& B, int b) const {
+    auto speed = [&](const Body& x, int i) {
+        return x.isStatic ? 0.0 : x.velocity.norm() + std::abs(x.angularVelocity) * radius_[i];
+    };
+    return 1e-9 * std::max({speed(A, a), speed(B, b), std::sqrt(gravity_.norm() * sceneSize_)});
+}
+
 // When two bodies, moving freely, first touch within `horizon`. Two circles under the same
 // acceleration close along a straight line, so the time has a closed form: the smaller root of
 // |d + v t| = R (stable form t = 2c / (-b + sqrt(b^2 - 4ac)), no cancellation). Everything else
@@ -514,9 +524,16 @@ void SteppedWorld::resolveImpacts() {
         // so a ball bouncing to rest stops after finitely many bounces.
         const double approach = (A.pointVelocity(m.points[0].point) - B.pointVelocity(m.points[0].point)).dot(m.normal);
         response.restitution = approach < threshold_ ? 0.0 : pairRestitution(world_, e.a, e.b);
+        // Approach slower than round-off is no impact (the exact solver's pairVelocityTolerance):
+        // a plastic impact with friction leaves the pair closing at 1e-30 m/s, gravity brings it
+        // straight back, and without this exit one ball landing in the pour was resolved (and
+        // recorded) 64,320 times in one step, until the guard below stopped the step's impacts.
+        double fastest = -INFINITY;
+        for (int k = 0; k < m.pointCount; ++k)
+            fastest = std::max(fastest, (A.pointVelocity(m.points[k].point) - B.pointVelocity(m.points[k].point)).dot(m.normal));
+        if (!(fastest > approachTolerance(A, e.a, B, e.b))) continue;  // touching or separating: no impact
         CollisionRecord record;
         if (sticksOnImpact(e.a, e.b)) {
-            if (!(approach > 0)) continue;  // already separating: no impact
             record = stickImpact(A, B, e.a, e.b, m);
         } else {
             record = resolveCollision(A, B, m, response);

@@ -105,6 +105,7 @@ private:
     Vec2 gravityOn(int i) const { return bodies_[i].isStatic ? Vec2::Zero() : gravity_; }
     double reachOverStep(int i) const;
     double closingOverStep(int a, int b, double dt) const;
+    double approachTolerance(const Body& A, int a, const Body& B, int b) const;
     std::optional<double> meetingTime(const Body& A, int a, const Body& B, int b, double horizon,
                                       const ToiSettings& toi) const;
     // Separations below this count as touching for the time of impact (resting bodies sit at
@@ -131,6 +132,7 @@ private:
     Vec2 gravity_;
     WorldSettings world_;    // gravity, friction, each body's restitution, the rule and the pairs (pairRestitution)
     double h_, slop_, threshold_;
+    double sceneSize_ = 1;  // m (world.hpp's sceneSize): sets the speed below which approach is round-off
     double time_ = 0;
     std::vector<double> radius_;             // bounding radius of each body
     std::vector<bool> isStatic_;
