@@ -228,8 +228,11 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
             vBx += mB * impulse * nx, vBy += mB * impulse * ny, wB += iB * impulse * cp.rnB;
             pushed = true;
         }
-        if (s.friction && c.friction != 0) {
+        if (s.friction && c.friction != 0 && !useBias) {
             // Coulomb friction, clamped to the cone mu lambda of each point's normal impulse.
+            // Only in the relax pass, as Box2D v3 does: there the normal impulses are the rigid
+            // ones the step ends with, not the biased push-out's, and one friction pass per
+            // sub-step instead of two (pyramid-20: 13% faster, drift 0.0119 -> 0.0131 m).
             const double tx = ny, ty = -nx;
             for (int k = 0; k < c.pointCount; ++k) {
                 ContactPointConstraint& cp = c.points[s.reverse ? c.pointCount - 1 - k : k];

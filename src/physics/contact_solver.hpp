@@ -91,7 +91,7 @@ void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector
 void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
                        bool rotation);
 // One Gauss-Seidel pass over every point. useBias: soft position correction on (the solve) or
-// off (the relax pass). Speculative points (still apart) always allow the gap to close exactly.
+// off (the relax pass, which alone solves friction). Speculative points (still apart) always allow the gap to close exactly.
 void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
                    const ContactSolveSettings& s, bool useBias);
 // Newton's restitution law on every point that pushed this step and approached faster than
