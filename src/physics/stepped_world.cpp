@@ -347,20 +347,21 @@ std::optional<double> SteppedWorld::meetingTime(const Body& A, int a, const Body
 // so a pair that could touch before the step ends is never missed, however fast.
 void SteppedWorld::findCandidatePairs() {
     const double margin = settings_.continuous == Continuous::Off ? slop_ : 4 * slop_;
+    turn_.assign(bodies_.size(), Rotation(0.0));
     for (size_t i = 0; i < bodies_.size(); ++i) {
         const Body& b = bodies_[i];
+        turn_[i] = Rotation(b.angle);
         // The shape's own box (a long wall is not a square the size of its length), grown.
         Vec2 half;
         if (const Box* box = std::get_if<Box>(&b.shape)) {
-            const double c = std::abs(std::cos(b.angle)), s = std::abs(std::sin(b.angle));
+            const double c = std::abs(turn_[i].c), s = std::abs(turn_[i].s);
             const Vec2 e = box->halfExtents();
             half = Vec2(c * e.x() + s * e.y(), s * e.x() + c * e.y());
         } else if (const Polygon* poly = std::get_if<Polygon>(&b.shape)) {
             // The turned vertices' bounds, made symmetric about the centroid (the grid takes a
             // centre and half-size).
             half = Vec2::Zero();
-            const Rotation q(b.angle);
-            for (const Vec2& v : poly->vertices()) half = half.cwiseMax(q.apply(v).cwiseAbs());
+            for (const Vec2& v : poly->vertices()) half = half.cwiseMax(turn_[i].apply(v).cwiseAbs());
         } else {
             const double r = std::get<Circle>(b.shape).radius;
             half = Vec2(r, r);
@@ -474,7 +475,7 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {
         cp.rA = m.points[i].point - bodies_[a].position;
         cp.rB = m.points[i].point - bodies_[b].position;
         cp.baseSeparation = m.points[i].separation;
-        cp.localAnchorA = rotate(cp.rA, -bodies_[a].angle);
+        cp.localAnchorA = turn_[a].applyInverse(cp.rA);  // rotate(rA, -angle), same bits
     }
     if (c.pointCount == 0) return false;
     // Against a static body the spring is twice as stiff (Box2D v3's static softness): there is
@@ -770,6 +771,23 @@ void SteppedWorld::resolveRopeJerks() {
     }
 }
 
+namespace {
+// cos q and sin q of a body's turn since the step's start. A resting body turns by micro-radians
+// in a step; for |q| < 1e-3 the series to q^6 and q^5 is within round-off (the first terms left
+// out, q^8 / 8! and q^7 / 7!, are below 1e-22 of the result), where libm's cos and sin took a
+// sixth of a step of the pyramid of boxes (profiled).
+void turnOf(double q, double& c, double& s) {
+    if (std::abs(q) < 1e-3) {
+        const double q2 = q * q;
+        c = 1 - q2 * (0.5 - q2 * (1.0 / 24 - q2 * (1.0 / 720)));
+        s = q * (1 - q2 * (1.0 / 6 - q2 * (1.0 / 120)));
+        return;
+    }
+    c = std::cos(q);
+    s = std::sin(q);
+}
+}  // namespace
+
 Body SteppedWorld::virtualStart(int i) const {
     Body b = bodies_[i];
     const SolverBody& s = solver_[i];
@@ -788,8 +806,7 @@ void SteppedWorld::setVirtualStart(int i, const Body& atImpact, double t) {
     s.dp = atImpact.position - atImpact.velocity * t + 0.5 * g * t * t - bodies_[i].position;
     s.w = models_.rotation ? atImpact.angularVelocity : 0.0;
     s.dq = atImpact.angle - s.w * t - bodies_[i].angle;
-    s.cosDq = std::cos(s.dq);
-    s.sinDq = std::sin(s.dq);
+    turnOf(s.dq, s.cosDq, s.sinDq);
 }
 
 // The last step's contact of pair (a, b), or null. Pairs are asked for mostly in increasing
@@ -865,8 +882,7 @@ void SteppedWorld::integratePositions(double h) {
         s.dp += (ballistic && !s.pushed) ? Vec2(s.v * h - 0.5 * gravity_ * h * h) : Vec2(s.v * h);
         if (s.w != 0) {
             s.dq += s.w * h;
-            s.cosDq = std::cos(s.dq);
-            s.sinDq = std::sin(s.dq);
+            turnOf(s.dq, s.cosDq, s.sinDq);
         }
     }
 }

@@ -137,6 +137,7 @@ private:
     std::vector<double> radius_;             // bounding radius of each body
     std::vector<bool> isStatic_;
     std::vector<Aabb> boxes_;
+    std::vector<Rotation> turn_;             // each body's angle at the step's start, as cos and sin
     BroadPhase broadPhase_;
     std::vector<std::pair<int, int>> pairs_;
     std::vector<char> pairHasContact_;  // per candidate pair: has a soft contact this step
