@@ -370,7 +370,24 @@ void SteppedWorld::findCandidatePairs() {
         half += Vec2(grow, grow);
         boxes_[i] = Aabb{b.position - half, b.position + half};
     }
-    broadPhase_.findPairs(boxes_, isStatic_, settings_.allPairsBelow, pairs_);
+    // Fat boxes (Box2D's enlarged AABBs): each body's box grown by a quarter of its bounding
+    // radius, and the grid's pairs of those kept while every body's box of this step stays
+    // inside its fat box. Any pair whose boxes overlap now has overlapping fat boxes, so the
+    // kept pairs hold every pair the step needs (the few extra ones the narrow phase finds
+    // apart): the same contacts, without rebuilding the grid while a pile rests.
+    bool inside = fat_.size() == boxes_.size();
+    for (size_t i = 0; inside && i < boxes_.size(); ++i)
+        inside = fat_[i].lo.x() <= boxes_[i].lo.x() && fat_[i].lo.y() <= boxes_[i].lo.y() &&
+                 boxes_[i].hi.x() <= fat_[i].hi.x() && boxes_[i].hi.y() <= fat_[i].hi.y();
+    if (!inside) {
+        fat_.resize(boxes_.size());
+        for (size_t i = 0; i < boxes_.size(); ++i) {
+            const double grow = isStatic_[i] ? 0.0 : 0.25 * radius_[i];
+            fat_[i] = Aabb{boxes_[i].lo - Vec2(grow, grow), boxes_[i].hi + Vec2(grow, grow)};
+        }
+        broadPhase_.findPairs(fat_, isStatic_, settings_.allPairsBelow, fatPairs_);
+    }
+    pairs_ = fatPairs_;
     // Welded or pinned bodies do not collide (Box2D's collideConnected = false): welded parts
     // may overlap, and a hinge's rods touch at the hinge.
     if (!joints_.empty())

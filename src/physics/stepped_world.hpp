@@ -140,6 +140,8 @@ private:
     std::vector<Rotation> turn_;             // each body's angle at the step's start, as cos and sin
     BroadPhase broadPhase_;
     std::vector<std::pair<int, int>> pairs_;
+    std::vector<Aabb> fat_;                      // the boxes the grid last saw (findCandidatePairs)
+    std::vector<std::pair<int, int>> fatPairs_;  // its pairs
     std::vector<char> pairHasContact_;  // per candidate pair: has a soft contact this step
     std::vector<char> inContact_;       // per body: a moving body with a lasting contact this step
     std::vector<int> nearby_;           // resolveImpacts' broad-phase query
