@@ -400,6 +400,10 @@ void SteppedWorld::findCandidatePairs() {
 // Narrow phase: a contact constraint for each pair that is touching or could touch within the
 // step, with impulses carried over from the last step where the same points persist.
 void SteppedWorld::updateContacts() {
+    // The contacts' two springs (addContact), once per step.
+    const double hertz = std::min(settings_.contactHertz, 0.25 * settings_.rate * settings_.substeps);
+    softness_ = makeSoft(hertz, settings_.dampingRatio, dt_ / settings_.substeps);
+    staticSoftness_ = makeSoft(2 * hertz, settings_.dampingRatio, dt_ / settings_.substeps);
     std::swap(previous_, contacts_);
     cursor_ = 0;
     contacts_.clear();
@@ -497,9 +501,7 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {
     if (c.pointCount == 0) return false;
     // Against a static body the spring is twice as stiff (Box2D v3's static softness): there is
     // only one body's mass in it, so the same frequency would be half as firm.
-    const bool againstStatic = bodies_[a].isStatic || bodies_[b].isStatic;
-    const double hertz = std::min(settings_.contactHertz, 0.25 * settings_.rate * settings_.substeps);
-    c.softness = makeSoft(againstStatic ? 2 * hertz : hertz, settings_.dampingRatio, dt_ / settings_.substeps);
+    c.softness = (bodies_[a].isStatic || bodies_[b].isStatic) ? staticSoftness_ : softness_;
     carryImpulses(c);
     contacts_.push_back(c);
     return true;

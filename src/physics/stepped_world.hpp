@@ -153,6 +153,7 @@ private:
     };
     std::vector<Approach> approaching_;
     std::vector<ContactConstraint> contacts_, previous_;
+    Softness softness_, staticSoftness_;  // the contacts' springs for this step (updateContacts)
     std::vector<SolverBody> solver_;
     std::vector<ImpactEvent> impactEvents_;
     std::vector<CollisionRecord> impacts_;
