@@ -66,12 +66,16 @@ struct ContactConstraint {
     int pointCount = 0;
     std::array<ContactPointConstraint, 2> points{};
     Softness softness;
+    // Two points: the 2x2 effective-mass matrix K of the normal rows and 1 / det K, fixed for
+    // the step (the arms are); block = false when K is too badly conditioned for the block
+    // solve (the two points nearly one), which then solves them one by one.
+    double k11 = 0, k12 = 0, k22 = 0, invDet = 0;
+    bool block = false;
 };
 
 struct ContactSolveSettings {
     double invH = 0;            // 1 / sub-step
     double pushoutSpeed = 3;    // m/s, fastest the bias pushes an overlap out
-    double linearSlop = 0.005;  // m, overlap left alone
     bool friction = false;
     bool rotation = true;       // spin terms (off for frictionless circles: the arm lies along n)
     // Solve a two-point contact's points last-first. Alternated from pass to pass, so that
@@ -87,7 +91,7 @@ void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector
 void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
                        bool rotation);
 // One Gauss-Seidel pass over every point. useBias: soft position correction on (the solve) or
-// off (the relax pass). Speculative points (still apart) always allow the gap to close exactly.
+// off (the relax pass, which alone solves friction). Speculative points (still apart) always allow the gap to close exactly.
 void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
                    const ContactSolveSettings& s, bool useBias);
 // Newton's restitution law on every point that pushed this step and approached faster than

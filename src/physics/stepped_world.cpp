@@ -63,6 +63,7 @@ SteppedWorld::SteppedWorld(std::vector<Body> bodies, const WorldSettings& world,
         isStatic_.push_back(b.isStatic);
         if (!b.isStatic) smallest = std::min(smallest, radius_.back());
     }
+    sceneSize_ = sceneSize(bodies_);
     slop_ = settings_.linearSlop.value_or(std::isfinite(smallest) ? 0.01 * smallest : 0.005);
     threshold_ = settings_.restitutionThreshold.value_or(2 * gravity_.norm() * h_);
     boxes_.resize(bodies_.size());
@@ -139,7 +140,6 @@ bool SteppedWorld::advance(double dt, double end) {
     ContactSolveSettings solve;
     solve.invH = 1 / hs;
     solve.pushoutSpeed = settings_.pushoutSpeed;
-    solve.linearSlop = slop_;
     solve.friction = models_.friction;
     solve.rotation = models_.rotation;
     // The joints' spring, at most an eighth of the sub-step rate as Box2D v3 caps it (stiffer
@@ -314,6 +314,15 @@ double SteppedWorld::closingOverStep(int a, int b, double dt) const {
                         radius_[b], gravityOn(b), dt);
 }
 
+// Relative speeds below this are round-off (m/s): 1e-9 of the pair's own speeds at the instant,
+// never below 1e-9 of sqrt(|g| L) for the scene's size L (world.cpp's pairVelocityTolerance).
+double SteppedWorld::approachTolerance(const Body& A, int a, const Body& B, int b) const {
+    auto speed = [&](const Body& x, int i) {
+        return x.isStatic ? 0.0 : x.velocity.norm() + std::abs(x.angularVelocity) * radius_[i];
+    };
+    return 1e-9 * std::max({speed(A, a), speed(B, b), std::sqrt(gravity_.norm() * sceneSize_)});
+}
+
 // When two bodies, moving freely, first touch within `horizon`. Two circles under the same
 // acceleration close along a straight line, so the time has a closed form: the smaller root of
 // |d + v t| = R (stable form t = 2c / (-b + sqrt(b^2 - 4ac)), no cancellation). Everything else
@@ -338,20 +347,21 @@ std::optional<double> SteppedWorld::meetingTime(const Body& A, int a, const Body
 // so a pair that could touch before the step ends is never missed, however fast.
 void SteppedWorld::findCandidatePairs() {
     const double margin = settings_.continuous == Continuous::Off ? slop_ : 4 * slop_;
+    turn_.assign(bodies_.size(), Rotation(0.0));
     for (size_t i = 0; i < bodies_.size(); ++i) {
         const Body& b = bodies_[i];
+        turn_[i] = Rotation(b.angle);
         // The shape's own box (a long wall is not a square the size of its length), grown.
         Vec2 half;
         if (const Box* box = std::get_if<Box>(&b.shape)) {
-            const double c = std::abs(std::cos(b.angle)), s = std::abs(std::sin(b.angle));
+            const double c = std::abs(turn_[i].c), s = std::abs(turn_[i].s);
             const Vec2 e = box->halfExtents();
             half = Vec2(c * e.x() + s * e.y(), s * e.x() + c * e.y());
         } else if (const Polygon* poly = std::get_if<Polygon>(&b.shape)) {
             // The turned vertices' bounds, made symmetric about the centroid (the grid takes a
             // centre and half-size).
             half = Vec2::Zero();
-            const Rotation q(b.angle);
-            for (const Vec2& v : poly->vertices()) half = half.cwiseMax(q.apply(v).cwiseAbs());
+            for (const Vec2& v : poly->vertices()) half = half.cwiseMax(turn_[i].apply(v).cwiseAbs());
         } else {
             const double r = std::get<Circle>(b.shape).radius;
             half = Vec2(r, r);
@@ -360,7 +370,24 @@ void SteppedWorld::findCandidatePairs() {
         half += Vec2(grow, grow);
         boxes_[i] = Aabb{b.position - half, b.position + half};
     }
-    broadPhase_.findPairs(boxes_, isStatic_, settings_.allPairsBelow, pairs_);
+    // Fat boxes (Box2D's enlarged AABBs): each body's box grown by a quarter of its bounding
+    // radius, and the grid's pairs of those kept while every body's box of this step stays
+    // inside its fat box. Any pair whose boxes overlap now has overlapping fat boxes, so the
+    // kept pairs hold every pair the step needs (the few extra ones the narrow phase finds
+    // apart): the same contacts, without rebuilding the grid while a pile rests.
+    bool inside = fat_.size() == boxes_.size();
+    for (size_t i = 0; inside && i < boxes_.size(); ++i)
+        inside = fat_[i].lo.x() <= boxes_[i].lo.x() && fat_[i].lo.y() <= boxes_[i].lo.y() &&
+                 boxes_[i].hi.x() <= fat_[i].hi.x() && boxes_[i].hi.y() <= fat_[i].hi.y();
+    if (!inside) {
+        fat_.resize(boxes_.size());
+        for (size_t i = 0; i < boxes_.size(); ++i) {
+            const double grow = isStatic_[i] ? 0.0 : 0.25 * radius_[i];
+            fat_[i] = Aabb{boxes_[i].lo - Vec2(grow, grow), boxes_[i].hi + Vec2(grow, grow)};
+        }
+        broadPhase_.findPairs(fat_, isStatic_, settings_.allPairsBelow, fatPairs_);
+    }
+    pairs_ = fatPairs_;
     // Welded or pinned bodies do not collide (Box2D's collideConnected = false): welded parts
     // may overlap, and a hinge's rods touch at the hinge.
     if (!joints_.empty())
@@ -373,6 +400,10 @@ void SteppedWorld::findCandidatePairs() {
 // Narrow phase: a contact constraint for each pair that is touching or could touch within the
 // step, with impulses carried over from the last step where the same points persist.
 void SteppedWorld::updateContacts() {
+    // The contacts' two springs (addContact), once per step.
+    const double hertz = std::min(settings_.contactHertz, 0.25 * settings_.rate * settings_.substeps);
+    softness_ = makeSoft(hertz, settings_.dampingRatio, dt_ / settings_.substeps);
+    staticSoftness_ = makeSoft(2 * hertz, settings_.dampingRatio, dt_ / settings_.substeps);
     std::swap(previous_, contacts_);
     cursor_ = 0;
     contacts_.clear();
@@ -384,13 +415,8 @@ void SteppedWorld::updateContacts() {
     // coming from apart, which are impacts unless they run into a marked body (below).
     std::vector<char>& inContact = inContact_;
     inContact.assign(bodies_.size(), 0);
-    struct Approach {
-        size_t pair;
-        Manifold m;
-        double margin;
-        bool atStart;  // touching already, met right at the end of the last step
-    };
-    std::vector<Approach> approaching;
+    std::vector<Approach>& approaching = approaching_;  // kept between steps: no allocation once grown
+    approaching.clear();
     for (size_t pair = 0; pair < pairs_.size(); ++pair) {
         const auto [a, b] = pairs_[pair];
         // Speculative margin: the most the pair can close in one step.
@@ -470,14 +496,12 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {
         cp.rA = m.points[i].point - bodies_[a].position;
         cp.rB = m.points[i].point - bodies_[b].position;
         cp.baseSeparation = m.points[i].separation;
-        cp.localAnchorA = rotate(cp.rA, -bodies_[a].angle);
+        cp.localAnchorA = turn_[a].applyInverse(cp.rA);  // rotate(rA, -angle), same bits
     }
     if (c.pointCount == 0) return false;
     // Against a static body the spring is twice as stiff (Box2D v3's static softness): there is
     // only one body's mass in it, so the same frequency would be half as firm.
-    const bool againstStatic = bodies_[a].isStatic || bodies_[b].isStatic;
-    const double hertz = std::min(settings_.contactHertz, 0.25 * settings_.rate * settings_.substeps);
-    c.softness = makeSoft(againstStatic ? 2 * hertz : hertz, settings_.dampingRatio, dt_ / settings_.substeps);
+    c.softness = (bodies_[a].isStatic || bodies_[b].isStatic) ? staticSoftness_ : softness_;
     carryImpulses(c);
     contacts_.push_back(c);
     return true;
@@ -520,9 +544,16 @@ void SteppedWorld::resolveImpacts() {
         // so a ball bouncing to rest stops after finitely many bounces.
         const double approach = (A.pointVelocity(m.points[0].point) - B.pointVelocity(m.points[0].point)).dot(m.normal);
         response.restitution = approach < threshold_ ? 0.0 : pairRestitution(world_, e.a, e.b);
+        // Approach slower than round-off is no impact (the exact solver's pairVelocityTolerance):
+        // a plastic impact with friction leaves the pair closing at 1e-30 m/s, gravity brings it
+        // straight back, and without this exit one ball landing in the pour was resolved (and
+        // recorded) 64,320 times in one step, until the guard below stopped the step's impacts.
+        double fastest = -INFINITY;
+        for (int k = 0; k < m.pointCount; ++k)
+            fastest = std::max(fastest, (A.pointVelocity(m.points[k].point) - B.pointVelocity(m.points[k].point)).dot(m.normal));
+        if (!(fastest > approachTolerance(A, e.a, B, e.b))) continue;  // touching or separating: no impact
         CollisionRecord record;
         if (sticksOnImpact(e.a, e.b)) {
-            if (!(approach > 0)) continue;  // already separating: no impact
             record = stickImpact(A, B, e.a, e.b, m);
         } else {
             record = resolveCollision(A, B, m, response);
@@ -531,7 +562,7 @@ void SteppedWorld::resolveImpacts() {
         record.time = time_ + e.t;
         record.body1 = e.a;
         record.body2 = e.b;
-        impacts_.push_back(record);
+        impacts_.push_back(std::move(record));  // moved, not copied: a record is 1.6 kB
         setVirtualStart(e.a, A, e.t);
         setVirtualStart(e.b, B, e.t);
         for (int body : {e.a, e.b}) version[body] += bodies_[body].isStatic ? 0 : 1;  // a wall stays put
@@ -759,6 +790,23 @@ void SteppedWorld::resolveRopeJerks() {
     }
 }
 
+namespace {
+// cos q and sin q of a body's turn since the step's start. A resting body turns by micro-radians
+// in a step; for |q| < 1e-3 the series to q^6 and q^5 is within round-off (the first terms left
+// out, q^8 / 8! and q^7 / 7!, are below 1e-22 of the result), where libm's cos and sin took a
+// sixth of a step of the pyramid of boxes (profiled).
+void turnOf(double q, double& c, double& s) {
+    if (std::abs(q) < 1e-3) {
+        const double q2 = q * q;
+        c = 1 - q2 * (0.5 - q2 * (1.0 / 24 - q2 * (1.0 / 720)));
+        s = q * (1 - q2 * (1.0 / 6 - q2 * (1.0 / 120)));
+        return;
+    }
+    c = std::cos(q);
+    s = std::sin(q);
+}
+}  // namespace
+
 Body SteppedWorld::virtualStart(int i) const {
     Body b = bodies_[i];
     const SolverBody& s = solver_[i];
@@ -777,8 +825,7 @@ void SteppedWorld::setVirtualStart(int i, const Body& atImpact, double t) {
     s.dp = atImpact.position - atImpact.velocity * t + 0.5 * g * t * t - bodies_[i].position;
     s.w = models_.rotation ? atImpact.angularVelocity : 0.0;
     s.dq = atImpact.angle - s.w * t - bodies_[i].angle;
-    s.cosDq = std::cos(s.dq);
-    s.sinDq = std::sin(s.dq);
+    turnOf(s.dq, s.cosDq, s.sinDq);
 }
 
 // The last step's contact of pair (a, b), or null. Pairs are asked for mostly in increasing
@@ -854,8 +901,7 @@ void SteppedWorld::integratePositions(double h) {
         s.dp += (ballistic && !s.pushed) ? Vec2(s.v * h - 0.5 * gravity_ * h * h) : Vec2(s.v * h);
         if (s.w != 0) {
             s.dq += s.w * h;
-            s.cosDq = std::cos(s.dq);
-            s.sinDq = std::sin(s.dq);
+            turnOf(s.dq, s.cosDq, s.sinDq);
         }
     }
 }

@@ -105,6 +105,7 @@ private:
     Vec2 gravityOn(int i) const { return bodies_[i].isStatic ? Vec2::Zero() : gravity_; }
     double reachOverStep(int i) const;
     double closingOverStep(int a, int b, double dt) const;
+    double approachTolerance(const Body& A, int a, const Body& B, int b) const;
     std::optional<double> meetingTime(const Body& A, int a, const Body& B, int b, double horizon,
                                       const ToiSettings& toi) const;
     // Separations below this count as touching for the time of impact (resting bodies sit at
@@ -131,16 +132,28 @@ private:
     Vec2 gravity_;
     WorldSettings world_;    // gravity, friction, each body's restitution, the rule and the pairs (pairRestitution)
     double h_, slop_, threshold_;
+    double sceneSize_ = 1;  // m (world.hpp's sceneSize): sets the speed below which approach is round-off
     double time_ = 0;
     std::vector<double> radius_;             // bounding radius of each body
     std::vector<bool> isStatic_;
     std::vector<Aabb> boxes_;
+    std::vector<Rotation> turn_;             // each body's angle at the step's start, as cos and sin
     BroadPhase broadPhase_;
     std::vector<std::pair<int, int>> pairs_;
+    std::vector<Aabb> fat_;                      // the boxes the grid last saw (findCandidatePairs)
+    std::vector<std::pair<int, int>> fatPairs_;  // its pairs
     std::vector<char> pairHasContact_;  // per candidate pair: has a soft contact this step
     std::vector<char> inContact_;       // per body: a moving body with a lasting contact this step
     std::vector<int> nearby_;           // resolveImpacts' broad-phase query
+    struct Approach {                   // a pair apart at the step's start (updateContacts)
+        size_t pair;
+        Manifold m;
+        double margin;
+        bool atStart;  // touching already, met right at the end of the last step
+    };
+    std::vector<Approach> approaching_;
     std::vector<ContactConstraint> contacts_, previous_;
+    Softness softness_, staticSoftness_;  // the contacts' springs for this step (updateContacts)
     std::vector<SolverBody> solver_;
     std::vector<ImpactEvent> impactEvents_;
     std::vector<CollisionRecord> impacts_;
