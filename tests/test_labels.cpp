@@ -415,3 +415,28 @@ TEST_CASE("the energy inset at 320x180: drawn legibly (text at least 8 px) in a 
     RenderSettings s = sc.settings;
     CHECK_NOTHROW(renderLesson(sc.lesson, s, job));
 }
+
+TEST_CASE("a struck hinged chain shows each pin's reaction at the impact: J pin at A, J hinge at B, and not before") {
+    // double-pendulum-struck: A gives the upper rod -5/29 N s and B gives it -10/29 N s, both
+    // along -x (the hinged chain's record). Framed on the whole motion, so that A is in view.
+    const Scene sc = sceneOf("double-pendulum-struck.toml", false);
+    const Camera camera =
+        frameMotion(sc.result, makeTimeline(sc.result, sc.settings, sc.lesson.settings.duration).times, 1280, 720, std::nullopt);
+    const double t0 = sc.result.collisions.at(0).time;
+    const auto labelled = [&](double t) {
+        RenderSettings s = sc.settings;
+        s.still = true;
+        Painted p(s);
+        paint(p, sc, s, camera, t);
+        std::vector<std::string> names;
+        for (const TextBox& b : textsOf(p.drawing, Role::Label)) names.push_back(b.text);
+        return names;
+    };
+    const auto has = [](const std::vector<std::string>& v, const std::string& x) {
+        return std::find(v.begin(), v.end(), x) != v.end();
+    };
+    const std::vector<std::string> at = labelled(t0 + 1e-9), before = labelled(t0 - 0.01);
+    CHECK(has(at, "J pin"));
+    CHECK(has(at, "J hinge"));
+    CHECK_FALSE(has(before, "J hinge"));
+}

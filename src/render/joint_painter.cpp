@@ -159,6 +159,8 @@ double JointPainter::largestImpulse() const {
     for (const CollisionRecord& rec : result_.collisions)
         for (const SideTrace& side : rec.sides)
             if (side.pin) m = std::max(m, side.pinImpulse.norm());
+            else if (side.chain)
+                for (const HingeTrace& h : side.chain->hinges) m = std::max(m, h.impulse.norm());
     return m;
 }
 
@@ -328,6 +330,28 @@ void JointPainter::impactArrows(Drawing& c, double t, const std::vector<Body>& s
                 faint.a *= 0.8f;
                 c.arrow(at, at + R, 1.3 * w, faint);
                 arrowLabel(c, at + R, R.normalized(), "J pin", theme_.impulse);
+            }
+    // A hinged chain's pins: each reaction on the first body it joins, from the pin's point (a
+    // hinge moves with that body after the impact).
+    if (settings_.overlays.impulse)
+        for (const CollisionRecord& rec : result_.collisions)
+            for (const SideTrace& side : rec.sides) {
+                if (!side.chain || t < rec.time ||
+                    t >= impactShownUntil(result_.collisions, rec.time, rec.body1, rec.body2, span))
+                    continue;
+                const std::vector<Body> atImpact = stateAt(result_, rec.time);
+                for (const HingeTrace& h : side.chain->hinges) {
+                    const Body& then = atImpact[size_t(h.body1)];
+                    const Body& now = state[size_t(h.body1)];
+                    const Vec2 point = h.body2 < 0 ? h.point : now.toWorld(rotate(h.point - then.position, -then.angle));
+                    const Vec2 at = camera_.toPixel(point);
+                    const Vec2 R = h.impulse.cwiseProduct(flipY) * scale;
+                    if (R.norm() < 1) continue;
+                    Rgba faint = theme_.impulse;
+                    faint.a *= 0.8f;
+                    c.arrow(at, at + R, 1.3 * w, faint);
+                    arrowLabel(c, at + R, R.normalized(), h.body2 < 0 ? "J pin" : "J hinge", theme_.impulse);
+                }
             }
 }
 
