@@ -24,7 +24,8 @@ add_executable(physics_tests
   test_random_scenes.cpp
   test_stepped.cpp
   test_joints_exact.cpp
-  test_stepped_joints.cpp)
+  test_stepped_joints.cpp
+  test_bench.cpp)
 target_link_libraries(physics_tests PRIVATE impulse_physics impulse_scenes doctest::doctest)
 doctest_discover_tests(physics_tests)
 

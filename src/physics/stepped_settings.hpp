@@ -65,6 +65,10 @@ struct SteppedSettings {
     std::optional<double> restitutionThreshold;
     // The broad phase is skipped (all pairs tested) for at most this many bodies.
     int allPairsBelow = 8;
+    // Time each phase of every step into SteppedWorld::lastProfile(). A clock read between
+    // phases costs about 50 ns, 14 a step at 4 sub-steps (a third of a lone impact's step), so
+    // it is off unless a benchmark asks; it never changes a result.
+    bool profile = false;
 };
 
 const char* integratorName(Integrator i);

@@ -92,6 +92,7 @@ SteppedWorld::SteppedWorld(std::vector<Body> bodies, const WorldSettings& world,
 
 bool SteppedWorld::step() {
     stats_ = SteppedStepStats{};
+    profile_ = StepProfile{};
     impacts_.clear();
     splits_.clear();
     const double start = time_, end = time_ + h_;
@@ -150,13 +151,18 @@ bool SteppedWorld::advance(double dt, double end) {
     jointStep.softness = makeSoft(jointHertz, settings_.jointDampingRatio, hs);
     jointStep.invH = 1 / hs;
 
+    PhaseClock clock(settings_.profile);  // profile_: the time of each phase (reads the clock, nothing else)
     findCandidatePairs();
+    clock.lap(profile_.broadPhase);
     updateContacts();
     loadSolverBodies();
+    clock.lap(profile_.narrowPhase);
     resolveImpacts();
     if (joints) resolveRopeJerks();
+    clock.lap(profile_.impacts);
     prepareContacts(contacts_, solver_, models_.rotation, settings_.warmStart);
     if (joints) joints_.prepare(bodies_, solver_, slop_, settings_.warmStart);
+    clock.lap(profile_.prepare);
     for (int k = 0; k < n; ++k) {
         for (SolverBody& b : solver_) b.pushed = false;
         integrateVelocities(hs);
@@ -170,6 +176,7 @@ bool SteppedWorld::advance(double dt, double end) {
             if (joints) joints_.solve(solver_, jointStep);
             solveContacts(contacts_, solver_, solve, true);
         }
+        clock.lap(profile_.solve);
         integratePositions(hs);
         jointStep.useBias = false;
         for (int i = 0; i < settings_.iterations; ++i) {
@@ -179,8 +186,10 @@ bool SteppedWorld::advance(double dt, double end) {
         }
         jointStep.useBias = true;
         if (joints) sumContactImpulses(false);
+        clock.lap(profile_.relax);
     }
     applyRestitution(contacts_, solver_, threshold_, models_.rotation);
+    clock.lap(profile_.restitution);
     if (joints) {
         joints_.applyRestitution(solver_, threshold_);
         // A bounce of a body held by joints moves the joints too, impulsively (the pin's reaction
@@ -197,11 +206,17 @@ bool SteppedWorld::advance(double dt, double end) {
     if (joints) {
         sumContactImpulses(true);
         recordJointedImpacts();
+        clock.lap(profile_.joints);
     }
-    if (stuck_.empty()) return storeBodies(end);
+    if (stuck_.empty()) {
+        const bool stored = storeBodies(end);
+        clock.lap(profile_.store);
+        return stored;
+    }
     const std::vector<CollisionRecord> sticks = findSoftSticks();
     if (!storeBodies(end)) return false;
     weldSoftSticks(sticks);
+    clock.lap(profile_.store);
     return true;
 }
 

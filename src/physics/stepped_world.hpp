@@ -15,6 +15,7 @@
 #include "contact_solver.hpp"
 #include "models.hpp"
 #include "soft_joints.hpp"
+#include "step_profile.hpp"
 #include "stepped_settings.hpp"
 #include "time_of_impact.hpp"
 #include "trace.hpp"
@@ -71,6 +72,8 @@ public:
     double restitutionThreshold() const { return threshold_; }
     const Models& models() const { return models_; }
     const SteppedStepStats& lastStep() const { return stats_; }
+    // Where the last step spent its time, phase by phase (s; all 0 unless SteppedSettings::profile).
+    const StepProfile& lastProfile() const { return profile_; }
     // The impacts of the last step, each with the record the event-driven solver would write.
     const std::vector<CollisionRecord>& lastImpacts() const { return impacts_; }
     const SteppedFailure& failure() const { return failure_; }
@@ -145,6 +148,7 @@ private:
     std::vector<ImpactEvent> impactEvents_;
     std::vector<CollisionRecord> impacts_;
     SteppedStepStats stats_;
+    StepProfile profile_;
     SteppedFailure failure_;
     double dt_ = 0;  // the length of the step (or of its part between blows) being taken
 
