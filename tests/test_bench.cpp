@@ -1,4 +1,4 @@
-// What `impulse bench` stands on: the stepped solver's phase profile.
+// What `impulse bench` stands on: the stepped solver's phase profile and the boxes' scaling scene.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "joint_builders.hpp"
+#include "physics/collide.hpp"
 #include "physics/state_hash.hpp"
 #include "physics/stepped_world.hpp"
 #include "scenes/bench_scenes.hpp"
@@ -85,4 +86,40 @@ TEST_CASE("bench: timing the phases changes no bit of the result, and off it lea
     CHECK(stateHash(timed.bodies()) == stateHash(plain.bodies()));
     CHECK(timed.lastProfile().total() > 0);
     for (const StepPhase& phase : kStepPhases) CHECK(plain.lastProfile().*phase.seconds == 0);
+}
+
+TEST_CASE("bench: boxPyramids builds n boxes in pyramids of 55 on one ground, touching and not overlapping") {
+    for (int n : {1, 54, 55, 100, 137, 1000}) {
+        CAPTURE(n);
+        const Scene s = boxPyramids(n, 1);
+        CHECK(s.name == "boxes-" + std::to_string(n));
+        REQUIRE(s.bodies.size() == size_t(n) + 1);
+        CHECK(s.bodies[0].isStatic);
+        const double groundTop = s.bodies[0].position.y() + 0.5;
+        int onGround = 0;
+        double top = 0;
+        for (size_t i = 1; i < s.bodies.size(); ++i) {
+            const Body& b = s.bodies[i];
+            CHECK_FALSE(b.isStatic);
+            CHECK(b.mass == 1.0);
+            CHECK(std::holds_alternative<Box>(b.shape));
+            if (std::abs(b.position.y() - 0.5 - groundTop) < 1e-12) ++onGround;
+            top = std::max(top, b.position.y());
+            // The ground reaches past every box.
+            CHECK(std::abs(b.position.x() - s.bodies[0].position.x()) < 0.5 * std::get<Box>(s.bodies[0].shape).width);
+        }
+        // Pyramid k of base 10 stands on 10 boxes; the last one on min(10, what is left).
+        const int full = n / 55, rest = n % 55;
+        CHECK(onGround == 10 * full + std::min(rest, 10));
+        // The highest row: 9 (the apex, y = 9.5) with one full pyramid; else the last one's.
+        int rows = 0;
+        for (int left = rest; left > 0; left -= 10 - rows, ++rows) {}
+        CHECK(top == doctest::Approx(0.5 + ((full > 0 ? 10 : rows) - 1)));
+        // Exactly touching (as the pyramid): no pair overlaps by more than round-off.
+        double deepest = 0;
+        for (size_t i = 0; i < std::min<size_t>(s.bodies.size(), 120); ++i)
+            for (size_t j = i + 1; j < std::min<size_t>(s.bodies.size(), 120); ++j)
+                deepest = std::max(deepest, -separation(s.bodies[i], s.bodies[j]));
+        CHECK(deepest < 1e-12);
+    }
 }

@@ -31,6 +31,16 @@ void addWalls(std::vector<Body>& bodies, double x0, double y0, double x1, double
     bodies.push_back(makeStaticBody(Box{t, h}, Vec2(x1 + 0.5 * t, 0.5 * (y0 + y1)), 0));
 }
 
+// The world of the piles and stacks: gravity 10 m/s^2 down, no bounce, friction 0.6.
+WorldSettings pileWorld(double duration) {
+    WorldSettings w;
+    w.gravity = Vec2(0, -10);
+    w.restitution = 0;
+    w.friction = 0.6;
+    w.duration = duration;
+    return w;
+}
+
 }  // namespace
 
 Scene elasticGas(int n, double duration) {
@@ -66,10 +76,7 @@ Scene pour(int n, double duration) {
         const double y = 1 + (k / columns) * spacing;
         s.bodies.push_back(makeDynamicBody(Circle{r}, 1.0, Vec2(x, y), 0, Vec2::Zero(), 0));
     }
-    s.world.gravity = Vec2(0, -10);
-    s.world.restitution = 0;
-    s.world.friction = 0.6;
-    s.world.duration = duration;
+    s.world = pileWorld(duration);
     return s;
 }
 
@@ -82,10 +89,25 @@ Scene pyramid(int base, double duration) {
             const double x = (k - 0.5 * (base - row - 1)) * 1.0, y = 0.5 + row;
             s.bodies.push_back(makeDynamicBody(Box{1, 1}, 1.0, Vec2(x, y), 0, Vec2::Zero(), 0));
         }
-    s.world.gravity = Vec2(0, -10);
-    s.world.restitution = 0;
-    s.world.friction = 0.6;
-    s.world.duration = duration;
+    s.world = pileWorld(duration);
+    return s;
+}
+
+Scene boxPyramids(int n, double duration) {
+    Scene s;
+    s.name = "boxes-" + std::to_string(n);
+    const int base = kBoxPyramidBase, perPyramid = base * (base + 1) / 2;
+    const int pyramids = (n + perPyramid - 1) / perPyramid;
+    const double pitch = base + 2.0;  // a pyramid's base and the 2 m gap to the next
+    const double width = pyramids * pitch + 20;
+    s.bodies.push_back(makeStaticBody(Box{width, 1}, Vec2(0.5 * (pyramids - 1) * pitch, -0.5), 0));
+    for (int k = 0, placed = 0; placed < n; ++k)
+        for (int row = 0; row < base && placed < n; ++row)
+            for (int i = 0; i < base - row && placed < n; ++i, ++placed) {
+                const double x = k * pitch + (i - 0.5 * (base - row - 1)), y = 0.5 + row;
+                s.bodies.push_back(makeDynamicBody(Box{1, 1}, 1.0, Vec2(x, y), 0, Vec2::Zero(), 0));
+            }
+    s.world = pileWorld(duration);
     return s;
 }
 

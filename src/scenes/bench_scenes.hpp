@@ -30,6 +30,14 @@ Scene pour(int n, double duration);
 // e = 0, friction 0.6. The boxes start exactly touching.
 Scene pyramid(int base, double duration);
 
+// n boxes (1 m, 1 kg) as pyramids of base 10 (55 boxes each) standing side by side, 2 m apart,
+// on one static ground, the last pyramid short of its top rows when n is not a multiple of 55;
+// gravity 10 m/s^2, e = 0, friction 0.6, the boxes exactly touching at the start. Every box
+// has the same neighbours at every n (unlike one pyramid, whose height grows with n), so time
+// against n shows how the solver scales, not how the scene changes: the boxes' scaling scene.
+Scene boxPyramids(int n, double duration);
+constexpr int kBoxPyramidBase = 10;
+
 // Exercise 7.1 of the seed sheet (two balls of 1 m and 1 kg, ball 1 at 10 m/s along x, ball 2
 // at rest with the line of centres at 30 degrees, e = 0.5), with ball 1 set back so that the
 // balls meet at t = gapTime instead of starting in contact.
