@@ -49,7 +49,7 @@ doctest_discover_tests(lesson_tests)
 
 # The command line, run as a user runs it: messages and exit codes.
 add_executable(cli_tests main.cpp test_cli.cpp test_cli_teaching.cpp test_cli_find.cpp test_cli_quiz.cpp test_cli_keys.cpp
-  test_cli_slips.cpp test_cli_export.cpp test_cli_sheets.cpp)
+  test_cli_slips.cpp test_cli_export.cpp test_cli_sheets.cpp test_bench_cli.cpp)
 target_link_libraries(cli_tests PRIVATE doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE
   IMPULSE_EXE="$<TARGET_FILE:impulse>"

@@ -1,4 +1,5 @@
-// What `impulse bench` stands on: the stepped solver's phase profile and the boxes' scaling scene.
+// What `impulse bench` stands on: the stepped solver's phase profile, the boxes' scaling scene
+// and the fit of time against the number of bodies.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -6,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "cli/bench_fit.hpp"
 #include "joint_builders.hpp"
 #include "physics/collide.hpp"
 #include "physics/state_hash.hpp"
@@ -122,4 +124,29 @@ TEST_CASE("bench: boxPyramids builds n boxes in pyramids of 55 on one ground, to
                 deepest = std::max(deepest, -separation(s.bodies[i], s.bodies[j]));
         CHECK(deepest < 1e-12);
     }
+}
+
+TEST_CASE("bench: the power-law fit recovers a known exponent and coefficient") {
+    // t = 3.5 n^1.25 exactly.
+    const std::vector<double> n = {1, 10, 100, 1000};
+    std::vector<double> t;
+    for (double x : n) t.push_back(3.5 * std::pow(x, 1.25));
+    PowerLawFit fit = fitPowerLaw(n, t);
+    CHECK(fit.exponent == doctest::Approx(1.25).epsilon(1e-12));
+    CHECK(fit.coefficient == doctest::Approx(3.5).epsilon(1e-12));
+    // Noise of factors e^(+d, -d, -d, +d) is orthogonal to both 1 and the centred log n
+    // (-1.5, -0.5, 0.5, 1.5) log 10, so least squares ignores it and returns the same line.
+    const double d = 0.2;
+    const std::vector<double> noisy = {t[0] * std::exp(d), t[1] * std::exp(-d), t[2] * std::exp(-d), t[3] * std::exp(d)};
+    fit = fitPowerLaw(n, noisy);
+    CHECK(fit.exponent == doctest::Approx(1.25).epsilon(1e-12));
+    CHECK(fit.coefficient == doctest::Approx(3.5).epsilon(1e-12));
+    // Two points: the line through them, k = log(t2 / t1) / log(n2 / n1) = log(8) / log(2) = 3.
+    fit = fitPowerLaw({2, 4}, {5, 40});
+    CHECK(fit.exponent == doctest::Approx(3));
+    CHECK(fit.coefficient == doctest::Approx(5.0 / 8.0));
+    CHECK_THROWS_AS(fitPowerLaw({100}, {1}), std::invalid_argument);
+    CHECK_THROWS_AS(fitPowerLaw({100, 100}, {1, 2}), std::invalid_argument);
+    CHECK_THROWS_AS(fitPowerLaw({10, 100}, {1, 0}), std::invalid_argument);
+    CHECK_THROWS_AS(fitPowerLaw({10, 100}, {1}), std::invalid_argument);
 }

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_fit.hpp"
 #include "bench_measure.hpp"
 #include "lesson/bundled_lessons.hpp"
 #include "lesson/inverse_question.hpp"
@@ -102,29 +103,109 @@ std::string fixed(double x, int digits) {
     return os.str();
 }
 
+// A time in us for a table column: three figures without an exponent (7210, 33.2, 0.0614).
+std::string columnUs(double us) {
+    std::ostringstream os;
+    const double a = std::abs(us);
+    os << std::fixed << std::setprecision(a >= 100 ? 0 : a >= 10 ? 1 : a >= 1 ? 2 : 3) << us;
+    return os.str();
+}
+
+// A phase's mean time per step (us) and its share of the phases' sum, in the order a step runs
+// them; the joints' phase only where there are joints.
+struct PhaseShare {
+    const char* name;
+    double us, share;
+};
+std::vector<PhaseShare> phaseShares(const StepProfile& p) {
+    std::vector<PhaseShare> out;
+    const double sum = p.total();
+    for (const StepPhase& phase : kStepPhases) {
+        const double seconds = p.*phase.seconds;
+        if (phase.seconds == &StepProfile::joints && seconds == 0) continue;
+        out.push_back({phase.name, 1e6 * seconds, sum > 0 ? seconds / sum : 0});
+    }
+    return out;
+}
+
 nlohmann::json rowJson(const BenchRow& r) {
     nlohmann::json settings = nlohmann::json::object();
     for (const auto& [k, v] : r.setting.describe()) settings[k] = v;
     nlohmann::json metrics = nlohmann::json::object();
     for (const auto& [k, v] : r.metrics) metrics[k] = (k == "stands") ? nlohmann::json(v != 0) : nlohmann::json(v);
-    return {{"scene", r.scene},
-            {"engine", r.setting.engine},
-            {"mode", r.setting.engine == "impulse" ? "stepped" : "box2d"},
-            {"label", r.setting.label},
-            {"default", r.setting.isDefault},
-            {"settings", settings},
-            {"us_per_step", r.usPerStep},
-            {"metrics", metrics}};
+    nlohmann::json row = {{"scene", r.scene},
+                          {"engine", r.setting.engine},
+                          {"mode", r.setting.engine == "impulse" ? "stepped" : "box2d"},
+                          {"label", r.setting.label},
+                          {"default", r.setting.isDefault},
+                          {"settings", settings},
+                          {"us_per_step", r.usPerStep},
+                          {"ms_per_simulated_second", r.msPerSimulatedSecond()},
+                          {"metrics", metrics}};
+    if (r.profile) {
+        nlohmann::json phases = nlohmann::json::array();
+        for (const PhaseShare& p : phaseShares(*r.profile))
+            phases.push_back({{"phase", p.name}, {"us_per_step", p.us}, {"share", p.share}});
+        row["profile"] = {{"phases", phases}, {"sum_us_per_step", 1e6 * r.profile->total()}};
+    }
+    return row;
+}
+
+// The scaling rows of one family ("scaling-gas", "scaling-boxes") and engine, and the fit of
+// their time per step against the number of bodies.
+struct ScalingSeries {
+    std::string family, engine;
+    std::vector<double> bodies, usPerStep;
+    std::optional<PowerLawFit> fit;  // with two or more sizes
+};
+
+std::vector<ScalingSeries> scalingSeries(const std::vector<BenchRow>& rows) {
+    std::vector<ScalingSeries> out;
+    for (const char* family : {"scaling-gas", "scaling-boxes"})
+        for (const char* engine : {"impulse", "box2d"}) {
+            ScalingSeries series{family, engine, {}, {}, std::nullopt};
+            for (const BenchRow& r : rows)
+                if (r.scene.rfind(std::string(family) + "-", 0) == 0 && r.setting.engine == engine) {
+                    series.bodies.push_back(r.metrics.at("bodies"));
+                    series.usPerStep.push_back(r.usPerStep);
+                }
+            if (series.bodies.empty()) continue;
+            if (series.bodies.size() >= 2) series.fit = fitPowerLaw(series.bodies, series.usPerStep);
+            out.push_back(series);
+        }
+    return out;
+}
+
+nlohmann::json scalingJson(const std::vector<BenchRow>& rows) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const ScalingSeries& s : scalingSeries(rows)) {
+        nlohmann::json j = {{"scene", s.family}, {"engine", s.engine}, {"bodies", s.bodies}, {"us_per_step", s.usPerStep}};
+        if (s.fit) {
+            j["exponent"] = s.fit->exponent;
+            j["coefficient_us"] = s.fit->coefficient;
+        }
+        out.push_back(j);
+    }
+    return out;
 }
 
 void writeCsv(const std::string& path, const std::vector<BenchRow>& rows) {
     std::ofstream out(path);
     if (!out) throw std::runtime_error("cannot write " + path);
-    out << "scene,engine,label,default,us_per_step,metric,value\n";
-    for (const BenchRow& r : rows)
-        for (const auto& [k, v] : r.metrics)
+    out << "scene,engine,label,default,us_per_step,ms_per_simulated_second,metric,value\n";
+    for (const BenchRow& r : rows) {
+        auto line = [&](const std::string& metric, double value) {
             out << r.scene << "," << r.setting.engine << "," << r.setting.label << "," << (r.setting.isDefault ? 1 : 0)
-                << "," << std::setprecision(6) << r.usPerStep << "," << k << "," << std::setprecision(10) << v << "\n";
+                << "," << std::setprecision(6) << r.usPerStep << "," << r.msPerSimulatedSecond() << "," << metric
+                << "," << std::setprecision(10) << value << "\n";
+        };
+        for (const auto& [k, v] : r.metrics) line(k, v);
+        if (r.profile)  // the phases as metrics: phase_us:NAME (us per step) and phase_share:NAME
+            for (const PhaseShare& p : phaseShares(*r.profile)) {
+                line(std::string("phase_us:") + p.name, p.us);
+                line(std::string("phase_share:") + p.name, p.share);
+            }
+    }
     if (!out) throw std::runtime_error("cannot write " + path);
 }
 
@@ -170,6 +251,7 @@ std::pair<nlohmann::json, std::vector<std::string>> writeResults(const BenchOpti
     nlohmann::json doc;
     doc["rows"] = nlohmann::json::array();
     for (const BenchRow& r : rows) doc["rows"].push_back(rowJson(r));
+    doc["scaling_fits"] = scalingJson(rows);
     doc["quick"] = o.quick;
     const std::string jsonPath = (std::filesystem::path(o.out) / "bench.json").string();
     const std::string csvPath = (std::filesystem::path(o.out) / "bench.csv").string();
@@ -196,11 +278,11 @@ const BenchRow* find(const std::vector<BenchRow>& rows, const std::string& scene
 
 void printTable(std::ostream& os, const std::vector<BenchRow>& rows) {
     os << std::left << std::setw(18) << "scene" << std::setw(9) << "engine" << std::setw(30) << "setting" << std::right
-       << std::setw(11) << "us/step" << "  error\n";
+       << std::setw(11) << "us/step" << std::setw(11) << "ms/sim s" << "  error\n";
     for (const BenchRow& r : rows) {
         os << std::left << std::setw(18) << r.scene << std::setw(9) << r.setting.engine << std::setw(30)
            << (r.setting.label + (r.setting.isDefault ? " *" : "")) << std::right << std::setw(11)
-           << fixed(r.usPerStep, 4) << "  ";
+           << fixed(r.usPerStep, 4) << std::setw(11) << fixed(r.msPerSimulatedSecond(), 4) << "  ";
         bool first = true;
         for (const auto& [k, v] : r.metrics) {
             if (k == "steps" || k == "bodies") continue;
@@ -209,7 +291,32 @@ void printTable(std::ostream& os, const std::vector<BenchRow>& rows) {
         }
         os << "\n";
     }
-    os << "(* = the engine's default settings)\n";
+    os << "(* = the engine's default settings; ms/sim s = the time one simulated second takes, us/step x rate)\n";
+}
+
+// Where impulse's default step spends its time, per scene: each phase's mean per step and share.
+void printProfiles(std::ostream& os, const std::vector<BenchRow>& rows) {
+    std::vector<const BenchRow*> profiled;
+    for (const BenchRow& r : rows)
+        if (r.profile && r.setting.isDefault && r.setting.engine == "impulse") profiled.push_back(&r);
+    if (profiled.empty()) return;
+    const bool joints = std::any_of(profiled.begin(), profiled.end(), [](const BenchRow* r) { return r->profile->joints > 0; });
+    os << "\nWhere impulse's default step spends its time: each phase's mean per step, us (share of the phases'\n"
+          "sum), from a run of its own with the phase clock on; us/step is the timed runs', without the clock:\n";
+    os << std::left << std::setw(19) << "scene";
+    for (const StepPhase& phase : kStepPhases)
+        if (joints || phase.seconds != &StepProfile::joints) os << std::right << std::setw(16) << phase.name;
+    os << std::setw(10) << "sum" << std::setw(10) << "us/step" << "\n";
+    for (const BenchRow* r : profiled) {
+        os << std::left << std::setw(19) << r->scene << std::right;
+        for (const PhaseShare& p : phaseShares(*r->profile)) {
+            if (!joints && p.name == std::string("joints")) continue;
+            std::ostringstream cell;
+            cell << columnUs(p.us) << " (" << std::fixed << std::setprecision(0) << 100 * p.share << "%)";
+            os << std::setw(16) << cell.str();
+        }
+        os << std::setw(10) << columnUs(1e6 * r->profile->total()) << std::setw(10) << columnUs(r->usPerStep) << "\n";
+    }
 }
 
 // The targets, each from rows measured side by side in this run.
@@ -242,16 +349,18 @@ void printVerdicts(std::ostream& os, const std::vector<BenchRow>& rows) {
                << fixed(best->usPerStep, 4) << " us, ratio " << fixed(best->usPerStep / b->usPerStep, 3) << " ("
                << m << " " << fixed(best->metrics.at(m), 3) << ")\n";
     }
-    std::vector<const BenchRow*> scaling;
-    for (const BenchRow& r : rows)
-        if (r.scene.rfind("scaling-", 0) == 0 && r.setting.engine == "impulse") scaling.push_back(&r);
-    if (scaling.size() >= 2) {
-        os << "Scaling (elastic gas, impulse default): ";
-        for (const BenchRow* r : scaling) os << r->metrics.at("bodies") << " bodies " << fixed(r->usPerStep, 4) << " us; ";
-        const double n0 = scaling.front()->metrics.at("bodies"), n1 = scaling.back()->metrics.at("bodies");
-        const double growth = scaling.back()->usPerStep / scaling.front()->usPerStep;
-        os << "\n  time grew " << fixed(growth, 3) << "x for " << fixed(n1 / n0, 3) << "x the bodies; n log n would be "
-           << fixed(n1 * std::log(n1) / (n0 * std::log(n0)), 3) << "x\n";
+    for (const ScalingSeries& s : scalingSeries(rows)) {
+        os << "Scaling (" << (s.family == "scaling-gas" ? "elastic gas of circles" : "boxes in pyramids of 55") << ", "
+           << s.engine << " default): ";
+        for (size_t i = 0; i < s.bodies.size(); ++i)
+            os << s.bodies[i] << " bodies " << fixed(s.usPerStep[i], 4) << " us; ";
+        os << "\n";
+        if (!s.fit) continue;
+        const double n0 = s.bodies.front(), n1 = s.bodies.back();
+        os << "  fit t = c n^k (least squares of log t on log n): k = " << fixed(s.fit->exponent, 3)
+           << ", c = " << fixed(s.fit->coefficient, 3) << " us; time grew " << fixed(s.usPerStep.back() / s.usPerStep.front(), 3)
+           << "x for " << fixed(n1 / n0, 3) << "x the bodies (n log n: " << fixed(n1 * std::log(n1) / (n0 * std::log(n0)), 3)
+           << "x)\n";
     }
 }
 
@@ -278,12 +387,15 @@ int benchScenes(const BenchOptions& o) {
         if (wanted("pyramid-20")) rows.push_back(benchPyramid(s, budget));
     }
     long rssAfterBuild = 0;
-    for (int n : wanted("scaling") ? std::vector<int>{100, 1000, 10000} : std::vector<int>{})
-        for (const EngineSetting& s : {impulseDefault(), box2dDefault()}) {
-            if (s.engine == "box2d" && !box2dAvailable()) continue;
-            progress("scaling " + std::to_string(n) + " " + s.engine);
-            rows.push_back(benchScaling(n, s, budget));
-        }
+    for (const std::string family : {"gas", "boxes"}) {
+        if (!wanted(family == "gas" ? "scaling" : "scaling-boxes")) continue;
+        for (int n : o.sizes.empty() ? std::vector<int>{100, 1000, 10000} : o.sizes)
+            for (const EngineSetting& s : {impulseDefault(), box2dDefault()}) {
+                if (s.engine == "box2d" && !box2dAvailable()) continue;
+                progress("scaling " + family + " " + std::to_string(n) + " " + s.engine);
+                rows.push_back(benchScaling(family, n, s, budget));
+            }
+    }
     // Memory: 10,000 bodies, resident size early in a long run and at its end (no growth).
     if (wanted("memory")) {
         progress("memory, 10,000 bodies");
@@ -312,6 +424,7 @@ int benchScenes(const BenchOptions& o) {
     }
     printTable(std::cout, rows);
     printVerdicts(std::cout, rows);
+    printProfiles(std::cout, rows);
     if (wanted("memory"))
         std::cout << "Memory, 10,000 bodies: resident " << rows.back().metrics["rss_at_step_100_kib"]
                   << " KiB at step 100, " << rows.back().metrics["rss_at_end_kib"] << " KiB at step "
@@ -349,6 +462,7 @@ int benchOneLesson(const BenchOptions& o, const std::string& argv0) {
     if (o.json) std::cout << doc.dump(2) << "\n";
     else {
         printTable(std::cout, rows);
+        printProfiles(std::cout, rows);
         std::cout << "Errors are against the exact solver at the same instant. ";
         printWritten(std::cout, written);
     }
@@ -368,16 +482,24 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
     cmd->add_option("--out", o.out, "Folder for bench.json, bench.csv and the charts")->capture_default_str();
     cmd->add_option("--scene", o.scenes,
                     "Only these scenes (repeatable): elastic-gas-100, pour-1000, pyramid-20, seed-7.1-gap, "
-                    "scaling, memory")
-        ->check(CLI::IsMember({"elastic-gas-100", "pour-1000", "pyramid-20", "seed-7.1-gap", "scaling", "memory"}));
+                    "scaling, scaling-boxes, memory")
+        ->check(CLI::IsMember(
+            {"elastic-gas-100", "pour-1000", "pyramid-20", "seed-7.1-gap", "scaling", "scaling-boxes", "memory"}));
+    cmd->add_option("--sizes", o.sizes,
+                    "Bodies in the scaling scenes (repeatable; default 100, 1000 and 10000), fitted as t = c n^k")
+        ->check(CLI::Range(1, 100000));
     cmd->add_option("--repeats", o.repeats, "Timed repeats per point (median; default 3, 1 with --quick)")
         ->check(CLI::Range(1, 100));
     cmd->footer(
         "Scenes: elastic-gas-100 (energy_drift after 10,000 steps at 60 Hz), pour-1000 (max_penetration, m),\n"
         "pyramid-20 (stands, max_drift after 10 s), seed-7.1-gap (velocity_error against the sheet, m/s, worst\n"
-        "over gaps spanning one step's travel), time per step for 100/1,000/10,000 circles, and resident memory\n"
-        "for 10,000 bodies. Each point is the median of repeated runs after a warm-up; Box2D runs the same scenes\n"
-        "in the same process. Compare ratios within one run: these machines vary by +-30% between runs.\n"
+        "over gaps spanning one step's travel), time per step for 100/1,000/10,000 circles (scaling: an elastic\n"
+        "gas) and boxes (scaling-boxes: pyramids of 55 boxes side by side), each with the fit t = c n^k, and\n"
+        "resident memory for 10,000 bodies. Each point is the median of repeated runs after a warm-up; Box2D runs\n"
+        "the same scenes in the same process. Beside the time per step, the time per simulated second (ms/sim s:\n"
+        "what a render of one second waits for) and, for impulse's defaults, where a step spends its time, phase\n"
+        "by phase (broad phase, narrow phase, impacts, prepare, solve, relax, restitution, joints, store). Compare\n"
+        "ratios within one run: these machines vary by +-30% between runs.\n"
         "Examples:\n  impulse bench --quick\n  impulse bench --json > bench.json\n"
         "  impulse bench lessons/ball-dropped-on-floor.toml");
     return cmd;

@@ -16,6 +16,7 @@ struct BenchOptions {
     std::string out = "bench-results";  // CSV, JSON and chart PNGs go here
     int repeats = 0;             // 0: 3 (1 with --quick)
     std::vector<std::string> scenes;  // only these benchmark scenes (empty: all)
+    std::vector<int> sizes;           // bodies in the scaling scenes (empty: 100, 1000, 10000)
 };
 
 CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options);

@@ -74,6 +74,7 @@ public:
     virtual ~EngineRun() = default;
     virtual void step() = 0;
     virtual std::vector<Body> state() const = 0;  // the scene's bodies at their current poses
+    virtual const StepProfile* lastProfile() const { return nullptr; }  // impulse's phases, if any
 };
 
 class ImpulseRun : public EngineRun {
@@ -87,6 +88,7 @@ public:
         }
     }
     std::vector<Body> state() const override { return world_.bodies(); }
+    const StepProfile* lastProfile() const override { return &world_.lastProfile(); }
 
 private:
     SteppedWorld world_;
@@ -136,19 +138,60 @@ std::unique_ptr<EngineRun> start(const Scene& scene, const EngineSetting& s) {
     throw std::runtime_error("engine '" + s.engine + "' is not available in this build");
 }
 
-// Median time per step over `repeats` fresh runs of `steps` steps. Each scene first does its
-// (untimed) metrics run, which is the warm-up: caches, page faults, the allocator's first growth.
-double timePerStep(const Scene& scene, const EngineSetting& s, long steps, int repeats) {
+// The phases of the steps taken, summed (impulse only; Box2D 2.4 keeps no such profile).
+class ProfileSum {
+public:
+    void add(const EngineRun& run) {
+        if (const StepProfile* p = run.lastProfile()) {
+            sum_ += *p;
+            ++steps_;
+        }
+    }
+    // The mean per step, or nothing if no step had a profile.
+    std::optional<StepProfile> mean() const {
+        if (steps_ == 0) return std::nullopt;
+        StepProfile m = sum_;
+        for (const StepPhase& phase : kStepPhases) m.*phase.seconds /= double(steps_);
+        return m;
+    }
+
+private:
+    StepProfile sum_;
+    long steps_ = 0;
+};
+
+// Impulse's defaults get a run of their own with the phase clock on (SteppedSettings::profile),
+// after the timed ones, so that the clock's own cost (50 ns a read) stays out of the time per step.
+std::optional<EngineSetting> profiledSetting(const EngineSetting& s) {
+    if (s.engine != "impulse" || !s.isDefault) return std::nullopt;
+    EngineSetting p = s;
+    p.impulse.profile = true;
+    return p;
+}
+
+// Median time per step over `repeats` fresh runs of `steps` steps, into row.usPerStep, and for
+// impulse's defaults the mean phase profile of one more run into row.profile. Each scene first does
+// its (untimed) metrics run, which is the warm-up: caches, page faults, the allocator's first growth.
+void timePerStep(const Scene& scene, const EngineSetting& s, long steps, int repeats, BenchRow& row) {
     std::vector<double> us;
     for (int r = 1; r <= repeats; ++r) {
         auto run = start(scene, s);
         const auto t0 = Clock::now();
         for (long k = 0; k < steps; ++k) run->step();
         const double elapsed = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-        if (r > 0) us.push_back(elapsed / double(steps));
+        us.push_back(elapsed / double(steps));
     }
     std::sort(us.begin(), us.end());
-    return us[us.size() / 2];
+    row.usPerStep = us[us.size() / 2];
+    if (const std::optional<EngineSetting> p = profiledSetting(s)) {
+        ProfileSum profile;
+        auto run = start(scene, *p);
+        for (long k = 0; k < steps; ++k) {
+            run->step();
+            profile.add(*run);
+        }
+        row.profile = profile.mean();
+    }
 }
 
 long stepsFor(double seconds, double rate) { return long(std::llround(seconds * rate)); }
@@ -207,7 +250,7 @@ BenchRow benchElasticGas(const EngineSetting& s, const BenchBudget& budget) {
         if (k % 10 == 0) deepest = std::max(deepest, maxPenetration(run->state()));
     }
     const double e1 = kineticEnergy(run->state());
-    row.usPerStep = timePerStep(scene, s, std::min<long>(steps, budget.timedSteps), budget.repeats);
+    timePerStep(scene, s, std::min<long>(steps, budget.timedSteps), budget.repeats, row);
     row.metrics["energy_drift"] = std::abs(e1 - e0) / e0;
     row.metrics["energy_change"] = (e1 - e0) / e0;  // signed: < 0 lost, > 0 gained
     row.metrics["max_penetration"] = deepest;
@@ -227,7 +270,7 @@ BenchRow benchPour(const EngineSetting& s, const BenchBudget& budget) {
         deepest = std::max(deepest, maxPenetration(run->state()));
     }
     // The pile changes as it forms, so every timed repeat runs the whole pour.
-    row.usPerStep = timePerStep(scene, s, steps, budget.repeats);
+    timePerStep(scene, s, steps, budget.repeats, row);
     row.metrics["max_penetration"] = deepest;
     row.metrics["final_penetration"] = maxPenetration(run->state());
     row.metrics["steps"] = double(steps);
@@ -242,7 +285,7 @@ BenchRow benchPyramid(const EngineSetting& s, const BenchBudget& budget) {
     auto run = start(scene, s);
     for (long k = 0; k < steps; ++k) run->step();
     const std::vector<Body> end = run->state();
-    row.usPerStep = timePerStep(scene, s, steps, budget.repeats);
+    timePerStep(scene, s, steps, budget.repeats, row);
     // Stands: no box has slid sideways by a quarter of its width, and the top box is within
     // half a box of its starting height (it neither fell nor was thrown up).
     double drift = 0, sideways = 0;
@@ -266,6 +309,11 @@ BenchRow benchSeedGap(const EngineSetting& s) {
     const int gaps = 10;
     // Gaps spanning one step's travel: the balls meet at t = h (1 + k / 10), k = 0..9.
     double seconds = 0;
+    const std::optional<EngineSetting> profiled = profiledSetting(s);
+    ProfileSum profile;
+    // A warm-up first (these runs are microseconds long: the first would pay for cold caches).
+    const std::unique_ptr<EngineRun> warm = start(seedObliqueBallsWithGap(h), s);
+    for (long i = 0; i < stepsFor(h + 0.1, s.rate()); ++i) warm->step();
     for (int k = 0; k < gaps; ++k) {
         const double gapTime = h * (1 + k / double(gaps));
         const Scene scene = seedObliqueBallsWithGap(gapTime);
@@ -274,6 +322,13 @@ BenchRow benchSeedGap(const EngineSetting& s) {
         const auto t0 = Clock::now();
         for (long i = 0; i < steps; ++i) run->step();
         seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        if (profiled) {
+            auto again = start(scene, *profiled);
+            for (long i = 0; i < steps; ++i) {
+                again->step();
+                profile.add(*again);
+            }
+        }
         totalSteps += double(steps);
         const std::vector<Body> end = run->state();
         const double error = std::max((end[0].velocity - seedObliqueBall1After()).norm(),
@@ -285,18 +340,20 @@ BenchRow benchSeedGap(const EngineSetting& s) {
         worstMomentum = std::max(worstMomentum, (p1 - p0).norm() / p0.norm());
     }
     row.usPerStep = 1e6 * seconds / totalSteps;
+    row.profile = profile.mean();
     row.metrics["velocity_error"] = worst;
     row.metrics["mean_velocity_error"] = sumError / gaps;
     row.metrics["momentum_drift"] = worstMomentum;
     return row;
 }
 
-BenchRow benchScaling(int n, const EngineSetting& s, const BenchBudget& budget) {
-    const Scene scene = elasticGas(n, 1);
-    BenchRow row = rowFor("scaling-gas-" + std::to_string(n), s, "");
+BenchRow benchScaling(const std::string& family, int n, const EngineSetting& s, const BenchBudget& budget) {
+    if (family != "gas" && family != "boxes") throw std::invalid_argument("no scaling scene '" + family + "'");
+    const Scene scene = family == "gas" ? elasticGas(n, 1) : boxPyramids(n, 1);
+    BenchRow row = rowFor("scaling-" + family + "-" + std::to_string(n), s, "");
     const long steps = std::max<long>(20, std::min<long>(budget.timedSteps, 2000000 / std::max(n, 1)));
     start(scene, s)->step();  // warm-up
-    row.usPerStep = timePerStep(scene, s, steps, budget.repeats);
+    timePerStep(scene, s, steps, budget.repeats, row);
     row.metrics["bodies"] = n;
     row.metrics["steps"] = double(steps);
     return row;
@@ -309,7 +366,7 @@ BenchRow benchLesson(const Scene& lesson, const SimulationResult* exact, const E
     auto run = start(lesson, s);
     for (long k = 0; k < steps; ++k) run->step();
     const std::vector<Body> end = run->state();
-    row.usPerStep = timePerStep(lesson, s, steps, budget.repeats);
+    timePerStep(lesson, s, steps, budget.repeats, row);
     row.metrics["max_penetration"] = maxPenetration(end, lesson.world.joints);
     if (exact) {
         const std::vector<Body> reference = stateAt(*exact, double(steps) / s.rate());

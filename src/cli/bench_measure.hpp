@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "physics/step_profile.hpp"
 #include "physics/stepped_settings.hpp"
 #include "scenes/bench_scenes.hpp"
 
@@ -30,8 +31,12 @@ struct BenchRow {
     std::string scene;
     EngineSetting setting;
     double usPerStep = 0;                    // median over repeats, after a warm-up
+    // Impulse only: the mean time of each phase per step over the timed runs (s).
+    std::optional<StepProfile> profile;
     std::map<std::string, double> metrics;   // errors (m, m/s, relative) and flags (0/1)
     std::string errorMetric;                 // the metric the chart plots for this scene
+    // What a render of one second of motion waits for: the steps of a second, each usPerStep.
+    double msPerSimulatedSecond() const { return usPerStep * setting.rate() / 1000; }
 };
 
 struct BenchBudget {
@@ -46,8 +51,9 @@ BenchRow benchElasticGas(const EngineSetting& s, const BenchBudget& budget);  //
 BenchRow benchPour(const EngineSetting& s, const BenchBudget& budget);        // max_penetration over 10 s
 BenchRow benchPyramid(const EngineSetting& s, const BenchBudget& budget);     // stands, max_drift after 10 s
 BenchRow benchSeedGap(const EngineSetting& s);                                // velocity_error against the sheet
-// Time per step of an elastic gas of n circles (scaling), and the peak resident memory.
-BenchRow benchScaling(int n, const EngineSetting& s, const BenchBudget& budget);
+// Time per step against the number of bodies: `family` "gas" (an elastic gas of n circles,
+// scene "scaling-gas-N") or "boxes" (n boxes in pyramids, boxPyramids: "scaling-boxes-N").
+BenchRow benchScaling(const std::string& family, int n, const EngineSetting& s, const BenchBudget& budget);
 
 // A lesson under one stepped setting against the exact solver's state at the same time
 // (velocity_error, position_error), or without it when the exact solver cannot serve the scene.
