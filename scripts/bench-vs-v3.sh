@@ -74,10 +74,10 @@ for s in "${scenes[@]}"; do
   ti1="$(num .us_per_step "$i1")"; ti2="$(num .us_per_step "$i2")"
   tv1="$(num .us_per_step "$v1")"; tv2="$(num .us_per_step "$v2")"
   ei="$(num ".metrics.$m" "$i1")"; ev="$(num ".$m" "$v1")"
-  stands_i="$(num '.metrics.stands // empty' "$i1")"; stands_v="$(num '.stands // empty' "$v1")"
+  stands_i="$(num '.metrics.stands | values' "$i1")"; stands_v="$(num '.stands | values' "$v1")"
   # The cheapest impulse point of the sweep whose error is at most v3's (and that stands).
   cheapest="$(jq -r --arg m "$m" --argjson ev "$ev" --argjson tv "$tv1" '
-      [.rows[] | select(.engine == "impulse" and .metrics[$m] <= $ev and (.metrics.stands // true))]
+      [.rows[] | select(.engine == "impulse" and .metrics[$m] <= $ev and .metrics.stands != false)]
       | sort_by(.us_per_step) | first
       | if . == null then "none" else "\(.label): \(.us_per_step * 10 | round / 10) us, \(.us_per_step / $tv * 100 | round / 100)x" end' \
       "$work/impulse-1-$s.json")"

@@ -118,3 +118,8 @@ set_tests_properties("browser: console errors are seen" PROPERTIES LABELS browse
 add_test(NAME "install: the installed impulse runs from anywhere"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties("install: the installed impulse runs from anywhere" PROPERTIES LABELS install TIMEOUT 300)
+
+# scripts/bench-vs-v3.sh's goal table worked out from stand-ins that print known figures (the
+# real comparison needs Box2D v3, which is outside the project). Exits 77 (skipped) without jq.
+add_test(NAME "bench-vs-v3.sh: the goal table from known figures" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_vs_v3_test.sh)
+set_tests_properties("bench-vs-v3.sh: the goal table from known figures" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
