@@ -57,6 +57,9 @@ metric_of() {
 impulse_default() { jq -c '.rows[] | select(.engine == "impulse" and .default)' "$work/impulse-$1-$2.json"; }
 v3_default() { jq -c 'select(.threshold == -1 and .substeps == 4)' "$work/v3-$1-$2.jsonl"; }
 num() { jq -r "$1" <<<"$2"; }
+# A time in us to three figures or so, as the tables print it (2949, 40.8, 0.049).
+jq_us='def us: if . >= 100 then (round | tostring) elif . >= 1 then ((. * 10 | round) / 10 | tostring)
+              else ((. * 1000 | round) / 1000 | tostring) end;'
 
 cpu="$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"
 commit="$(git describe --always --dirty 2>/dev/null || echo unknown)"
@@ -76,10 +79,10 @@ for s in "${scenes[@]}"; do
   ei="$(num ".metrics.$m" "$i1")"; ev="$(num ".$m" "$v1")"
   stands_i="$(num '.metrics.stands | values' "$i1")"; stands_v="$(num '.stands | values' "$v1")"
   # The cheapest impulse point of the sweep whose error is at most v3's (and that stands).
-  cheapest="$(jq -r --arg m "$m" --argjson ev "$ev" --argjson tv "$tv1" '
+  cheapest="$(jq -r --arg m "$m" --argjson ev "$ev" --argjson tv "$tv1" "$jq_us"'
       [.rows[] | select(.engine == "impulse" and .metrics[$m] <= $ev and .metrics.stands != false)]
       | sort_by(.us_per_step) | first
-      | if . == null then "none" else "\(.label): \(.us_per_step * 10 | round / 10) us, \(.us_per_step / $tv * 100 | round / 100)x" end' \
+      | if . == null then "none" else "\(.label): \(.us_per_step | us) us, \(.us_per_step / $tv * 100 | round / 100)x" end' \
       "$work/impulse-1-$s.json")"
   awk -v s="$s" -v m="$m" -v ti1="$ti1" -v ti2="$ti2" -v tv1="$tv1" -v tv2="$tv2" -v ei="$ei" -v ev="$ev" \
       -v si="$stands_i" -v sv="$stands_v" -v cheapest="$cheapest" '
@@ -111,9 +114,7 @@ for s in "${scenes[@]}"; do
   r=1
   if awk -v a="$(num .us_per_step "$(impulse_default 2 "$s")")" -v b="$(num .us_per_step "$(impulse_default 1 "$s")")" \
       'BEGIN { exit !(a < b) }'; then r=2; fi
-  impulse_default "$r" "$s" | jq -r --arg s "$s" --arg phases "$phases" '
-    def us: if . >= 100 then (. | round | tostring) elif . >= 1 then ((. * 10 | round) / 10 | tostring)
-            else ((. * 1000 | round) / 1000 | tostring) end;
+  impulse_default "$r" "$s" | jq -r --arg s "$s" --arg phases "$phases" "$jq_us"'
     . as $row
     | ($phases | split(" ")) as $names
     | [$row.profile.phases[] | {key: .phase, value: .}] | from_entries as $by
