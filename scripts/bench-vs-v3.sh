@@ -68,7 +68,7 @@ echo "impulse at commit $commit; load average $load_before before and $load_afte
 echo "thread, sleeping off) was run by the anchor's own \`v3bench\`, not by impulse. Each engine's time is the better of"
 echo "its two runs (the other in brackets); the ratios are per pair of runs made one right after the other."
 echo
-echo "| scene | error | impulse default | Box2D v3 default | impulse / v3 (run 1, run 2) | best of two | goal: <= 1x at equal or better error | cheapest impulse setting at equal or better error (run 1) |"
+echo "| scene | error | impulse default | Box2D v3 default | impulse / v3 (run 1, run 2) | ratio of the better times | goal: <= 1x at equal or better error | cheapest impulse setting at equal or better error (run 1) |"
 echo "|---|---|---|---|---|---|---|---|"
 for s in "${scenes[@]}"; do
   m="$(metric_of "$s")"
