@@ -25,7 +25,8 @@ add_executable(physics_tests
   test_stepped.cpp
   test_joints_exact.cpp
   test_stepped_joints.cpp
-  test_hinged_chain.cpp)
+  test_hinged_chain.cpp
+  test_bench.cpp)
 target_link_libraries(physics_tests PRIVATE impulse_physics impulse_scenes doctest::doctest)
 doctest_discover_tests(physics_tests)
 
@@ -49,7 +50,7 @@ doctest_discover_tests(lesson_tests)
 
 # The command line, run as a user runs it: messages and exit codes.
 add_executable(cli_tests main.cpp test_cli.cpp test_cli_teaching.cpp test_cli_find.cpp test_cli_quiz.cpp test_cli_keys.cpp
-  test_cli_slips.cpp test_cli_export.cpp test_cli_sheets.cpp)
+  test_cli_slips.cpp test_cli_export.cpp test_cli_sheets.cpp test_bench_cli.cpp)
 target_link_libraries(cli_tests PRIVATE doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE
   IMPULSE_EXE="$<TARGET_FILE:impulse>"
@@ -118,3 +119,8 @@ set_tests_properties("browser: console errors are seen" PROPERTIES LABELS browse
 add_test(NAME "install: the installed impulse runs from anywhere"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties("install: the installed impulse runs from anywhere" PROPERTIES LABELS install TIMEOUT 300)
+
+# scripts/bench-vs-v3.sh's goal table worked out from stand-ins that print known figures (the
+# real comparison needs Box2D v3, which is outside the project). Exits 77 (skipped) without jq.
+add_test(NAME "bench-vs-v3.sh: the goal table from known figures" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_vs_v3_test.sh)
+set_tests_properties("bench-vs-v3.sh: the goal table from known figures" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
