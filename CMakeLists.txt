@@ -37,6 +37,7 @@ add_library(impulse_physics STATIC
   src/physics/body.cpp
   src/physics/motion.cpp
   src/physics/collide.cpp
+  src/physics/world_polygon.cpp
   src/physics/restitution_impulse.cpp
   src/physics/restitution_rule.cpp
   src/physics/friction_impulse.cpp

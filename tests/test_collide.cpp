@@ -3,10 +3,12 @@
 
 #include <cmath>
 #include <iomanip>
+#include <random>
 #include <sstream>
 #include <vector>
 
 #include "physics/collide.hpp"
+#include "physics/world_polygon.hpp"
 #include "test_support.hpp"
 
 using namespace impulse;
@@ -337,4 +339,54 @@ TEST_CASE("separation() is the manifold's separation and never exceeds the dista
     // Circle near a box corner: the Euclidean distance exactly (0.5 - 0.2).
     const Body d = circle(0.2, Vec2(1.3, 1.4));
     CHECK_NEAR(separation(a, d), 0.3, 1e-14);
+}
+
+TEST_CASE("collide: world polygons built once per body give collide()'s bits on every pair") {
+    // The stepped solver's cache: each body's world polygon made once, then used for all of its
+    // pairs, in both orders. Boxes and hexagons at random poses in a small square (many overlap,
+    // some touch, some are apart); every field of every manifold must be collide()'s exactly.
+    std::mt19937 rng(15);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<Vec2> hexagon;
+    for (int k = 0; k < 6; ++k) hexagon.push_back(0.4 * Vec2(std::cos(M_PI * k / 3), std::sin(M_PI * k / 3)));
+    std::vector<Body> bodies;
+    for (int i = 0; i < 24; ++i) {
+        const Vec2 x(1.5 * u(rng), 1.5 * u(rng));
+        const double angle = 4 * u(rng);
+        if (i % 3 == 2) bodies.push_back(makeDynamicBody(makePolygon(hexagon), 1, x, angle, Vec2::Zero(), 0));
+        else bodies.push_back(box(0.6 + 0.3 * u(rng), 0.5 + 0.2 * u(rng), x, i % 4 == 0 ? 0.0 : angle));
+    }
+    // A flush stack and a floor, for the two-point face-on-face contacts.
+    bodies.push_back(box(4, 0.5, Vec2(0, -2.25), 0));
+    bodies.push_back(box(1, 1, Vec2(0.3, -1.5), 0));
+    bodies.push_back(box(1, 1, Vec2(0.3, -0.5), 0));
+    std::vector<WorldPolygon> cache;
+    for (const Body& b : bodies) cache.push_back(worldPolygon(b, Rotation(b.angle)));
+    int touching = 0, twoPoint = 0;
+    for (size_t i = 0; i < bodies.size(); ++i)
+        for (size_t j = 0; j < bodies.size(); ++j) {
+            if (i == j) continue;
+            CAPTURE(i);
+            CAPTURE(j);
+            for (const double tolerance : {0.0, 1e-9, 0.05}) {
+                const Manifold expected = collide(bodies[i], bodies[j], tolerance);
+                const Manifold got = collidePolygons(cache[i], cache[j], tolerance);
+                REQUIRE(got.pointCount == expected.pointCount);
+                CHECK(got.normal == expected.normal);
+                CHECK(got.separation == expected.separation);
+                CHECK(got.faceNormalOfBody1 == expected.faceNormalOfBody1);
+                CHECK(got.faceNormalOfBody2 == expected.faceNormalOfBody2);
+                CHECK(got.part1 == expected.part1);
+                CHECK(got.part2 == expected.part2);
+                for (int k = 0; k < got.pointCount; ++k) {
+                    CHECK(got.points[k].point == expected.points[k].point);
+                    CHECK(got.points[k].separation == expected.points[k].separation);
+                    CHECK(got.points[k].feature == expected.points[k].feature);
+                }
+                touching += expected.separation <= tolerance;
+                twoPoint += expected.pointCount == 2;
+            }
+        }
+    CHECK(touching > 50);  // the poses do exercise contacts, not only pairs far apart
+    CHECK(twoPoint > 0);
 }

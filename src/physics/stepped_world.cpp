@@ -419,6 +419,10 @@ void SteppedWorld::updateContacts() {
     const double hertz = std::min(settings_.contactHertz, 0.25 * settings_.rate * settings_.substeps);
     softness_ = makeSoft(hertz, settings_.dampingRatio, dt_ / settings_.substeps);
     staticSoftness_ = makeSoft(2 * hertz, settings_.dampingRatio, dt_ / settings_.substeps);
+    // Each box's or polygon's world vertices and normals, once per step rather than once per pair.
+    polygons_.resize(bodies_.size());
+    for (size_t i = 0; i < bodies_.size(); ++i)
+        if (isConvexPolygon(bodies_[i].shape)) polygons_[i] = worldPolygon(bodies_[i], turn_[i]);
     std::swap(previous_, contacts_);
     cursor_ = 0;
     contacts_.clear();
@@ -437,7 +441,7 @@ void SteppedWorld::updateContacts() {
         // Speculative margin: the most the pair can close in one step.
         const double margin =
             settings_.continuous == Continuous::Off ? 0.0 : closingOverStep(a, b, dt_) + 4 * slop_;
-        const Manifold m = collide(bodies_[a], bodies_[b], std::max(margin, slop_));
+        const Manifold m = collidePair(a, b, std::max(margin, slop_));
         if (m.separation > margin) continue;
         stats_.maxPenetration = std::max(stats_.maxPenetration, -m.separation);
         // A contact that already existed last step stays with the soft solver while it is within
@@ -495,6 +499,13 @@ void SteppedWorld::updateContacts() {
                        });
     stats_.contacts = int(contacts_.size());
     for (const ContactConstraint& c : contacts_) stats_.points += c.pointCount;
+}
+
+// collide() at the step's start, from the world polygons of updateContacts: the same bits.
+Manifold SteppedWorld::collidePair(int a, int b, double tolerance) const {
+    if (isConvexPolygon(bodies_[a].shape) && isConvexPolygon(bodies_[b].shape))
+        return collidePolygons(polygons_[a], polygons_[b], tolerance);
+    return collide(bodies_[a], bodies_[b], tolerance);
 }
 
 bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {

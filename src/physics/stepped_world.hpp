@@ -19,6 +19,7 @@
 #include "stepped_settings.hpp"
 #include "time_of_impact.hpp"
 #include "trace.hpp"
+#include "world_polygon.hpp"
 #include "world.hpp"
 
 namespace impulse {
@@ -115,6 +116,7 @@ private:
     // or below 0, inside the slop).
     double toiTolerance() const { return 1e-3 * slop_; }
     bool addContact(int a, int b, const Manifold& m, double margin);
+    Manifold collidePair(int a, int b, double tolerance) const;
     void resolveImpacts();
     Body virtualStart(int i) const;
     void setVirtualStart(int i, const Body& atImpact, double t);
@@ -141,6 +143,7 @@ private:
     std::vector<bool> isStatic_;
     std::vector<Aabb> boxes_;
     std::vector<Rotation> turn_;             // each body's angle at the step's start, as cos and sin
+    std::vector<WorldPolygon> polygons_;     // each box or polygon in world coordinates at the step's start
     BroadPhase broadPhase_;
     std::vector<std::pair<int, int>> pairs_;
     std::vector<Aabb> fat_;                      // the boxes the grid last saw (findCandidatePairs)

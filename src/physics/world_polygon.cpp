@@ -1,0 +1,155 @@
+#include "world_polygon.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace impulse {
+namespace {
+
+struct FaceSeparation {
+    double separation;
+    int edge;
+};
+
+// Separating-axis test over the faces of `ref`: for each face, how far the deepest vertex of
+// `other` lies outside it. The largest of these is > 0 exactly when the convex shapes are apart
+// (in 2D a separating axis, if any, is a face normal of one of them), and never exceeds their
+// distance (a gap measured along one axis).
+FaceSeparation maxFaceSeparation(const WorldPolygon& ref, const WorldPolygon& other) {
+    FaceSeparation best{-INFINITY, 0};
+    for (int i = 0; i < ref.count; ++i) {
+        double deepest = INFINITY;
+        for (int k = 0; k < other.count; ++k)
+            deepest = std::min(deepest, (other.vertex[k] - ref.vertex[i]).dot(ref.normal[i]));
+        if (deepest > best.separation) best = {deepest, i};  // strict: the first face wins ties
+    }
+    return best;
+}
+
+struct ClipVertex {
+    Vec2 x;
+    bool isIncidentCorner;  // true: an original vertex of the incident edge
+};
+
+// Keeps the part of segment [in0, in1] on the side dot(n, x) <= offset (Sutherland-Hodgman).
+int clipSegment(std::array<ClipVertex, 2>& out, const std::array<ClipVertex, 2>& in, const Vec2& n,
+                double offset) {
+    int count = 0;
+    const double d0 = n.dot(in[0].x) - offset;
+    const double d1 = n.dot(in[1].x) - offset;
+    if (d0 <= 0) out[count++] = in[0];
+    if (d1 <= 0) out[count++] = in[1];
+    if (d0 * d1 < 0 && count < 2) {
+        const double s = d0 / (d0 - d1);
+        out[count++] = {in[0].x + s * (in[1].x - in[0].x), false};  // a corner of the reference face
+    }
+    return count;
+}
+
+// How well the outward normal n of a body at c points at the other body at cOther.
+double alignment(const Vec2& n, const Vec2& c, const Vec2& cOther) {
+    const Vec2 d = cOther - c;
+    const double len = d.norm();
+    return len > 0 ? n.dot(d) / len : 0.0;
+}
+
+}  // namespace
+
+WorldPolygon worldPolygon(const Body& body, const Rotation& q) {
+    WorldPolygon g;
+    if (const auto* box = std::get_if<Box>(&body.shape)) {
+        const std::array<Vec2, 4> local = box->corners();
+        const std::array<Vec2, 4> localNormal = {Vec2(0, -1), Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0)};
+        g.count = 4;
+        for (int k = 0; k < 4; ++k) {
+            g.vertex[k] = body.position + q.apply(local[k]);
+            g.normal[k] = q.apply(localNormal[k]);
+        }
+    } else {
+        const Polygon& p = std::get<Polygon>(body.shape);
+        g.count = p.count();
+        for (int k = 0; k < g.count; ++k) {
+            g.vertex[k] = body.position + q.apply(p.vertices()[k]);
+            g.normal[k] = q.apply(p.normals()[k]);
+        }
+    }
+    g.centre = body.position;
+    return g;
+}
+
+// Two boxes or convex polygons: SAT for the reference face, the incident edge clipped to its side
+// planes (Box2D's b2ClipPolygons), 1 or 2 points.
+Manifold collidePolygons(const WorldPolygon& ga, const WorldPolygon& gb, double tolerance) {
+    const FaceSeparation sa = maxFaceSeparation(ga, gb);
+    const FaceSeparation sb = maxFaceSeparation(gb, ga);
+
+    // The reference face is the face of least penetration (largest separation). When the two
+    // bodies' best faces tie within the tolerance (corner on corner, or two equal faces flush),
+    // the face whose normal points most nearly at the other body's centre is taken; on an exact
+    // tie of that too, the normal nearer the x axis. Both rules ignore which body is listed
+    // first, so swapping the bodies only flips the normal.
+    bool refIsB;
+    if (sb.separation > sa.separation + tolerance) refIsB = true;
+    else if (sa.separation > sb.separation + tolerance) refIsB = false;
+    else {
+        const double alignA = alignment(ga.normal[sa.edge], ga.centre, gb.centre);
+        const double alignB = alignment(gb.normal[sb.edge], gb.centre, ga.centre);
+        if (std::abs(alignA - alignB) > 1e-12) refIsB = alignB > alignA;
+        else refIsB = std::abs(gb.normal[sb.edge].x()) > std::abs(ga.normal[sa.edge].x()) + 1e-12;
+    }
+
+    const WorldPolygon& ref = refIsB ? gb : ga;
+    const WorldPolygon& inc = refIsB ? ga : gb;
+    const int refEdge = refIsB ? sb.edge : sa.edge;
+    const Vec2 nRef = ref.normal[refEdge];
+
+    // The incident edge is the edge of the other body most anti-parallel to the reference normal.
+    int incEdge = 0;
+    double minDot = INFINITY;
+    for (int k = 0; k < inc.count; ++k) {
+        const double d = inc.normal[k].dot(nRef);
+        if (d < minDot - 1e-12) minDot = d, incEdge = k;
+    }
+    std::array<ClipVertex, 2> incident = {ClipVertex{inc.vertex[incEdge], true},
+                                          ClipVertex{inc.vertex[(incEdge + 1) % inc.count], true}};
+
+    // Clip the incident edge to the side planes of the reference face.
+    const Vec2 v1 = ref.vertex[refEdge], v2 = ref.vertex[(refEdge + 1) % ref.count];
+    const Vec2 t = (v2 - v1).normalized();
+    std::array<ClipVertex, 2> c1{}, c2{};
+    Manifold m;
+    m.normal = refIsB ? Vec2(-nRef) : nRef;
+    m.separation = std::max(sa.separation, sb.separation);
+    if (clipSegment(c1, incident, -t, -t.dot(v1)) < 2 || clipSegment(c2, c1, t, t.dot(v2)) < 2) {
+        // The incident edge lies wholly beside the reference face (corner near corner): the
+        // contact is the incident edge's end nearest the reference face segment.
+        auto distanceToFace = [&](const Vec2& x) {
+            const double s = std::clamp((x - v1).dot(t), 0.0, (v2 - v1).norm());
+            return (x - (v1 + s * t)).norm();
+        };
+        const int k = distanceToFace(incident[0].x) <= distanceToFace(incident[1].x) ? 0 : 1;
+        c2 = {incident[k], incident[k]};
+    }
+
+    double sep[2];
+    for (int i = 0; i < 2; ++i) sep[i] = (c2[i].x - v1).dot(nRef);
+    const double minSep = std::min(sep[0], sep[1]);
+    const int candidates = (c2[0].x == c2[1].x) ? 1 : 2;
+    for (int i = 0; i < candidates; ++i) {
+        if (sep[i] > minSep + tolerance) continue;  // this end of the edge is not touching
+        ContactPoint& p = m.points[m.pointCount++];
+        p.point = c2[i].x - 0.5 * sep[i] * nRef;
+        p.separation = sep[i];
+        // An incident vertex is a corner of the incident body on the reference face; a clipped
+        // point is a corner of the reference body on the incident face.
+        const bool cornerOfB = (c2[i].isIncidentCorner != refIsB);
+        p.feature = cornerOfB ? ContactFeature::CornerOfBody2 : ContactFeature::CornerOfBody1;
+    }
+    // Face on face (two points): the incident face lies along the reference face, so the normal
+    // is a face normal of both bodies.
+    m.faceNormalOfBody1 = !refIsB || m.pointCount == 2;
+    m.faceNormalOfBody2 = refIsB || m.pointCount == 2;
+    return m;
+}
+
+}  // namespace impulse
