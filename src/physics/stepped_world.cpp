@@ -1,7 +1,5 @@
 #include "stepped_world.hpp"
 
-#include "audit.hpp"
-
 #include <algorithm>
 #include <queue>
 #include <cmath>
