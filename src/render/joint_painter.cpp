@@ -316,20 +316,22 @@ void JointPainter::impactArrows(Drawing& c, double t, const std::vector<Body>& s
             c.arrow(tip - J, tip, 1.4 * w, theme_.blow);
             arrowLabel(c, tip - J, -J.normalized(), "J", theme_.blow);
         }
+    // A pin's impulsive reaction R on a body, drawn from the pin as j n is from the contact.
+    const auto reaction = [&](const Vec2& at, const Vec2& R, const char* label) {
+        const Vec2 arrow = R.cwiseProduct(flipY) * scale;
+        if (arrow.norm() < 1) return;
+        Rgba faint = theme_.impulse;
+        faint.a *= 0.8f;
+        c.arrow(at, at + arrow, 1.3 * w, faint);
+        arrowLabel(c, at + arrow, arrow.normalized(), label, theme_.impulse);
+    };
     if (settings_.overlays.impulse)
         for (const CollisionRecord& rec : result_.collisions)
             for (const SideTrace& side : rec.sides) {
                 if (!side.pin || t < rec.time ||
                     t >= impactShownUntil(result_.collisions, rec.time, rec.body1, rec.body2, span))
                     continue;
-                // The pin's impulsive reaction on the body, drawn from the pin as j n is from the contact.
-                const Vec2 at = camera_.toPixel(*side.pin);
-                const Vec2 R = side.pinImpulse.cwiseProduct(flipY) * scale;
-                if (R.norm() < 1) continue;
-                Rgba faint = theme_.impulse;
-                faint.a *= 0.8f;
-                c.arrow(at, at + R, 1.3 * w, faint);
-                arrowLabel(c, at + R, R.normalized(), "J pin", theme_.impulse);
+                reaction(camera_.toPixel(*side.pin), side.pinImpulse, "J pin");
             }
     // A hinged chain's pins: each reaction on the first body it joins, from the pin's point (a
     // hinge moves with that body after the impact).
@@ -344,13 +346,7 @@ void JointPainter::impactArrows(Drawing& c, double t, const std::vector<Body>& s
                     const Body& then = atImpact[size_t(h.body1)];
                     const Body& now = state[size_t(h.body1)];
                     const Vec2 point = h.body2 < 0 ? h.point : now.toWorld(rotate(h.point - then.position, -then.angle));
-                    const Vec2 at = camera_.toPixel(point);
-                    const Vec2 R = h.impulse.cwiseProduct(flipY) * scale;
-                    if (R.norm() < 1) continue;
-                    Rgba faint = theme_.impulse;
-                    faint.a *= 0.8f;
-                    c.arrow(at, at + R, 1.3 * w, faint);
-                    arrowLabel(c, at + R, R.normalized(), h.body2 < 0 ? "J pin" : "J hinge", theme_.impulse);
+                    reaction(camera_.toPixel(point), h.impulse, h.body2 < 0 ? "J pin" : "J hinge");
                 }
             }
 }
