@@ -6,11 +6,13 @@
 
 #include <cmath>
 
+#include "joint_builders.hpp"
 #include "physics/exact_support.hpp"
 #include "physics/hinged_chain.hpp"
 #include "physics/world.hpp"
 
 using namespace impulse;
+using impulse_tests::pinJoint;
 
 namespace {
 
@@ -20,15 +22,6 @@ constexpr double kPi = 3.14159265358979323846;
 Body rod(const Vec2& centre, double angle, double l = 1.0, double m = 1.0) {
     Body b = makeDynamicBody(Box{0.02, l}, m, centre, angle, Vec2::Zero(), 0);
     return withInertia(b, m * l * l / 12);
-}
-
-Joint pin(int a, int b, const Vec2& at) {
-    Joint j;
-    j.type = JointType::Pin;
-    j.body1 = a;
-    j.body2 = b;
-    j.at = at;
-    return j;
 }
 
 const CollisionRecord& onlyCollision(const SimulationResult& r) {
@@ -46,7 +39,7 @@ TEST_CASE("hinged chain: a ball strikes a hanging double pendulum (J = 50/29, w 
                              makeDynamicBody(Circle{0.05}, 0.5, Vec2(-0.06, -1.9), 0, Vec2(4, 0), 0)};
     WorldSettings s;
     s.restitution = 1;
-    s.joints = {pin(0, kWorld, Vec2(0, 0)), pin(0, 1, Vec2(0, -1))};
+    s.joints = {pinJoint(0, kWorld, Vec2(0, 0)), pinJoint(0, 1, Vec2(0, -1))};
     REQUIRE_FALSE(exactSolverLimit(bodies, s).has_value());
     const SimulationResult r = simulate(bodies, s);
     const CollisionRecord& c = onlyCollision(r);
@@ -98,7 +91,7 @@ TEST_CASE("hinged chain: a free hinged pair struck near its end (Newton's laws f
                              makeDynamicBody(Circle{0.1}, 1.0, Vec2(s, 0.11), 0, Vec2(0, -3), 0)};
     WorldSettings ws;
     ws.restitution = 1;
-    ws.joints = {pin(0, 1, Vec2(0, 0))};
+    ws.joints = {pinJoint(0, 1, Vec2(0, 0))};
     const SimulationResult r = simulate(bodies, ws);
     const CollisionRecord& c = onlyCollision(r);
     CHECK(std::abs(c.impulse) == doctest::Approx(std::abs(P)).epsilon(1e-12));
@@ -186,7 +179,7 @@ TEST_CASE("hinged chain: a chain given moving apart at its hinge takes the one m
 TEST_CASE("hinged chain: the exact solver says which chain features it does not model") {
     std::vector<Body> bodies{rod(Vec2(0, -0.5), 0), rod(Vec2(0, -1.5), 0)};
     WorldSettings s;
-    s.joints = {pin(0, kWorld, Vec2(0, 0)), pin(0, 1, Vec2(0, -1))};
+    s.joints = {pinJoint(0, kWorld, Vec2(0, 0)), pinJoint(0, 1, Vec2(0, -1))};
     CHECK_FALSE(exactSolverLimit(bodies, s).has_value());
     s.blows = {Blow{1, Vec2(1, 0), Vec2(0, -1.9), 0.0}};
     const auto limit = exactSolverLimit(bodies, s);

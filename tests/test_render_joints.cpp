@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include "joint_builders.hpp"
 #include "paint_frame.hpp"
 #include "png_image.hpp"
 
@@ -32,6 +33,7 @@
 #include "render/render_settings.hpp"
 
 using namespace impulse;
+using impulse_tests::pinJoint;
 using impulse_tests::distance;
 using impulse_tests::cameraFor;
 using impulse_tests::Image;
@@ -88,12 +90,6 @@ Lesson lessonOf(const std::string& bodies) {
     return parseLesson("title = \"joints\"\nrestitution = 0.5\n" + bodies + wall, "joints.toml");
 }
 
-Joint pin(int body1, int body2, const Vec2& at) {
-    Joint j;
-    j.type = JointType::Pin, j.body1 = body1, j.body2 = body2, j.at = at;
-    return j;
-}
-
 // A rod 2 m long hanging from a pin at its top, P = (0.3, 0.3) (clear of the grid lines, which
 // fall every 0.2 m at this scale), and a ball that strikes its lower part from the left.
 const Vec2 kPin(0.3, 0.3);
@@ -113,7 +109,7 @@ size = [0.1, 2.0]
 mass = 2.0
 position = [0.3, -0.7]
 )");
-    l.settings.joints.push_back(pin(1, kWorld, kPin));
+    l.settings.joints.push_back(pinJoint(1, kWorld, kPin));
     return l;
 }
 const std::array<double, 4> kRodWindow{-1.5, -2.0, 1.5, 0.8};
@@ -193,7 +189,7 @@ radius = 0.1
 mass = 0.5
 position = [1.5, 1.2]
 )");
-    l.settings.joints.push_back(pin(0, 1, Vec2(0.5, 0.0)));
+    l.settings.joints.push_back(pinJoint(0, 1, Vec2(0.5, 0.0)));
     const SimulationResult r = run(l, 1.0);
     RenderSettings s = quietSettings({-1.0, -1.0, 2.0, 1.6});
     s.overlays.joints = true;
@@ -685,7 +681,7 @@ velocity = [0.3, 0.0]
 )");
     Joint rope;
     rope.type = JointType::Rope, rope.body1 = 0, rope.at = Vec2(0, 0), rope.anchor = Vec2(0, 2.0), rope.length = 2.0;
-    l.settings.joints = {rope, pin(0, kWorld, Vec2(-1.5, 0.0))};
+    l.settings.joints = {rope, pinJoint(0, kWorld, Vec2(-1.5, 0.0))};
     const std::vector<Vec2> fixed = JointPainter::fixedPoints(l);
     REQUIRE(fixed.size() == 2);
     CHECK(fixed[0] == Vec2(0, 2.0));
