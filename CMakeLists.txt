@@ -54,6 +54,8 @@ add_library(impulse_physics STATIC
   src/physics/closest_approach.cpp
   src/physics/broad_phase.cpp
   src/physics/contact_solver.cpp
+  src/physics/contact_colouring.cpp
+  src/physics/contact_solver_wide.cpp
   src/physics/stepped_world.cpp
   src/physics/soft_joint.cpp
   src/physics/soft_pin_joint.cpp

@@ -167,27 +167,45 @@ void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector
     }
 }
 
-void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
-                       bool rotation) {
-    for (const ContactConstraint& c : contacts) {
-        SolverBody& A = bodies[c.a];
-        SolverBody& B = bodies[c.b];
-        const Vec2 t = tangentOf(c.normal);
-        for (int i = 0; i < c.pointCount; ++i) {
-            const ContactPointConstraint& cp = c.points[i];
-            if (cp.normalImpulse == 0 && cp.tangentImpulse == 0) continue;
-            applyImpulse(A, B, cp, cp.normalImpulse * c.normal + cp.tangentImpulse * t, rotation);
-            A.pushed = B.pushed = true;
+namespace {
+void warmStartContact(const ContactConstraint& c, std::vector<SolverBody>& bodies, bool rotation) {
+    SolverBody& A = bodies[c.a];
+    SolverBody& B = bodies[c.b];
+    const Vec2 t = tangentOf(c.normal);
+    for (int i = 0; i < c.pointCount; ++i) {
+        const ContactPointConstraint& cp = c.points[i];
+        const double nI = cp.normalImpulse, tI = cp.tangentImpulse;
+        if (nI == 0 && tI == 0) continue;
+        // P = lambda n + tau t at the arms, whose moments r x P are lambda (r x n) + tau (r x t).
+        const Vec2 P = nI * c.normal + tI * t;
+        A.v -= A.invMass * P;
+        B.v += B.invMass * P;
+        if (rotation) {
+            A.w -= A.invI * (nI * cp.rnA + tI * cp.rtA);
+            B.w += B.invI * (nI * cp.rnB + tI * cp.rtB);
         }
+        A.pushed = B.pushed = true;
     }
 }
+}  // namespace
 
-void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
-                   const ContactSolveSettings& s, bool useBias) {
-    // The innermost loop of the stepped solver, written out in scalars with the arms' cross and
-    // dot products taken once per step (prepareContacts): the two bodies' velocities live in
-    // locals for the whole contact and are written back once.
-    for (ContactConstraint& c : contacts) {
+void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
+                       bool rotation) {
+    for (const ContactConstraint& c : contacts) warmStartContact(c, bodies, rotation);
+}
+
+void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::span<const int> order,
+                       std::vector<SolverBody>& bodies, bool rotation) {
+    for (const int i : order) warmStartContact(contacts[i], bodies, rotation);
+}
+
+namespace {
+// The innermost loop of the stepped solver, written out in scalars with the arms' cross and
+// dot products taken once per step (prepareContacts): the two bodies' velocities live in
+// locals for the whole contact and are written back once.
+inline void solveContact(ContactConstraint& c, std::vector<SolverBody>& bodies, const ContactSolveSettings& s,
+                         bool useBias) {
+    {
         SolverBody& A = bodies[c.a];
         SolverBody& B = bodies[c.b];
         const double mA = A.invMass, iA = s.rotation ? A.invI : 0.0;
@@ -251,6 +269,17 @@ void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverB
         B.v = Vec2(vBx, vBy), B.w = wB;
         if (pushed) A.pushed = B.pushed = true;
     }
+}
+}  // namespace
+
+void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
+                   const ContactSolveSettings& s, bool useBias) {
+    for (ContactConstraint& c : contacts) solveContact(c, bodies, s, useBias);
+}
+
+void solveContacts(std::vector<ContactConstraint>& contacts, std::span<const int> order,
+                   std::vector<SolverBody>& bodies, const ContactSolveSettings& s, bool useBias) {
+    for (const int i : order) solveContact(contacts[i], bodies, s, useBias);
 }
 
 void applyRestitution(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,

@@ -13,6 +13,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <span>
 #include <vector>
 
 #include "vec.hpp"
@@ -31,16 +33,22 @@ struct Softness {
 };
 Softness makeSoft(double hertz, double zeta, double h);
 
-// What the contact solver needs of a body during a step.
-struct SolverBody {
+// What the contact solver needs of a body during a step. Laid out as two rows of four doubles,
+// the velocity (v, w) and the pose (dp, cos dq, sin dq), each 32-byte aligned, so that the wide
+// solver (contact_solver_wide.hpp) reads and writes four bodies' rows as four vector loads.
+struct alignas(32) SolverBody {
     Vec2 v = Vec2::Zero();   // m/s
     double w = 0;            // rad/s
+    double unused = 0;       // fills the velocity row
     Vec2 dp = Vec2::Zero();  // m, displacement since the start of the step
+    double cosDq = 1, sinDq = 0;  // of dq
     double dq = 0;           // rad, rotation since the start of the step
-    double cosDq = 1, sinDq = 0;
     double invMass = 0, invI = 0;
     bool pushed = false;     // took a contact impulse in this sub-step
 };
+static_assert(sizeof(Vec2) == 16 && offsetof(SolverBody, w) == 16 && offsetof(SolverBody, dp) == 32 &&
+                  offsetof(SolverBody, cosDq) == 48 && offsetof(SolverBody, sinDq) == 56,
+              "the wide solver reads SolverBody as rows of four doubles");
 
 struct ContactPointConstraint {
     Vec2 rA = Vec2::Zero(), rB = Vec2::Zero();  // arms from each centre (fixed during the step)
@@ -90,10 +98,16 @@ void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector
 // Applies the impulses carried over from the last step.
 void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
                        bool rotation);
+void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::span<const int> order,
+                       std::vector<SolverBody>& bodies, bool rotation);
 // One Gauss-Seidel pass over every point. useBias: soft position correction on (the solve) or
 // off (the relax pass, which alone solves friction). Speculative points (still apart) always allow the gap to close exactly.
 void solveContacts(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
                    const ContactSolveSettings& s, bool useBias);
+// The same pass over the contacts of the given indices, in that order (the contacts the graph
+// colouring could not colour: contact_colouring.hpp).
+void solveContacts(std::vector<ContactConstraint>& contacts, std::span<const int> order,
+                   std::vector<SolverBody>& bodies, const ContactSolveSettings& s, bool useBias);
 // Newton's restitution law on every point that pushed this step and approached faster than
 // `threshold`: the normal velocity becomes -e times the saved one.
 void applyRestitution(std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,

@@ -68,6 +68,11 @@ struct SteppedSettings {
     // gravity adds in one step, 2 |g| / rate, which no step can resolve as a bounce; 0 without
     // gravity, so elastic gases stay elastic).
     std::optional<double> restitutionThreshold;
+    // Solve the contacts four at a time (Box2D v3's wide solver, in doubles) where the CPU has
+    // AVX2; else, or when false, one at a time. Both take the contacts colour by colour (graph
+    // colouring: no two contacts of a colour share a moving body), so both give the same bits:
+    // the setting changes the speed only (tests/test_contact_solver_wide.cpp).
+    bool wideContacts = true;
     // The broad phase is skipped (all pairs tested) for at most this many bodies.
     int allPairsBelow = 8;
     // Time each phase of every step into SteppedWorld::lastProfile(). A clock read between

@@ -59,8 +59,10 @@ SteppedWorld::SteppedWorld(std::vector<Body> bodies, const WorldSettings& world,
     for (const Body& b : bodies_) {
         radius_.push_back(boundingRadius(b.shape));
         isStatic_.push_back(b.isStatic);
+        moving_.push_back(!b.isStatic);
         if (!b.isStatic) smallest = std::min(smallest, radius_.back());
     }
+    wideOn_ = settings_.wideContacts && WideContacts::available();
     sceneSize_ = sceneSize(bodies_);
     slop_ = settings_.linearSlop.value_or(std::isfinite(smallest) ? 0.01 * smallest : 0.005);
     threshold_ = settings_.restitutionThreshold.value_or(2 * gravity_.norm() * h_);
@@ -159,6 +161,10 @@ bool SteppedWorld::advance(double dt, double end) {
     if (joints) resolveRopeJerks();
     clock.lap(profile_.impacts);
     prepareContacts(contacts_, solver_, models_.rotation, settings_.warmStart);
+    // The contacts in colours of independent contacts, solved four at a time; the few left
+    // over (the overflow) one by one after them.
+    colourContacts(contacts_, moving_, colours_, colourUsed_);
+    if (wideOn_) wide_.load(contacts_, colours_, solver_, moving_, models_.rotation);
     if (joints) joints_.prepare(bodies_, solver_, slop_, settings_.warmStart);
     clock.lap(profile_.prepare);
     for (int k = 0; k < n; ++k) {
@@ -166,13 +172,13 @@ bool SteppedWorld::advance(double dt, double end) {
         integrateVelocities(hs);
         if (settings_.warmStart) {
             if (joints) joints_.warmStart(solver_);
-            warmStartContacts(contacts_, solver_, models_.rotation);
+            warmStartAllContacts();
         }
         // Joints first, then the contacts, which keep the last word on overlap.
         for (int i = 0; i < settings_.iterations; ++i) {
             solve.reverse = !solve.reverse;
             if (joints) joints_.solve(solver_, jointStep);
-            solveContacts(contacts_, solver_, solve, true);
+            solveAllContacts(solve, true);
         }
         clock.lap(profile_.solve);
         integratePositions(hs);
@@ -180,12 +186,16 @@ bool SteppedWorld::advance(double dt, double end) {
         for (int i = 0; i < settings_.iterations; ++i) {
             solve.reverse = !solve.reverse;
             if (joints) joints_.solve(solver_, jointStep);
-            solveContacts(contacts_, solver_, solve, false);
+            solveAllContacts(solve, false);
         }
         jointStep.useBias = true;
-        if (joints) sumContactImpulses(false);
+        if (joints) {
+            if (wideOn_) wide_.store(contacts_);
+            sumContactImpulses(false);
+        }
         clock.lap(profile_.relax);
     }
+    if (wideOn_) wide_.store(contacts_);
     applyRestitution(contacts_, solver_, threshold_, models_.rotation);
     clock.lap(profile_.restitution);
     if (joints) {
@@ -216,6 +226,20 @@ bool SteppedWorld::advance(double dt, double end) {
     weldSoftSticks(sticks);
     clock.lap(profile_.store);
     return true;
+}
+
+// The contacts' warm start and one pass of their rows, colour by colour: four at a time where the
+// CPU can (WideContacts), else one by one in the same order, which gives the same bits.
+void SteppedWorld::warmStartAllContacts() {
+    if (!wideOn_) return warmStartContacts(contacts_, colours_.order, solver_, models_.rotation);
+    wide_.warmStart(solver_);
+    warmStartContacts(contacts_, wide_.overflow(), solver_, models_.rotation);
+}
+
+void SteppedWorld::solveAllContacts(const ContactSolveSettings& solve, bool useBias) {
+    if (!wideOn_) return solveContacts(contacts_, colours_.order, solver_, solve, useBias);
+    wide_.solve(solver_, solve, useBias);
+    solveContacts(contacts_, wide_.overflow(), solver_, solve, useBias);
 }
 
 // The normal impulse each contact point gave over the step, for the records of impacts on jointed

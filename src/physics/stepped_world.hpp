@@ -12,7 +12,9 @@
 
 #include "body.hpp"
 #include "broad_phase.hpp"
+#include "contact_colouring.hpp"
 #include "contact_solver.hpp"
+#include "contact_solver_wide.hpp"
 #include "models.hpp"
 #include "soft_joints.hpp"
 #include "step_profile.hpp"
@@ -118,6 +120,8 @@ private:
     bool addContact(int a, int b, const Manifold& m, double margin);
     Manifold collidePair(int a, int b, double tolerance) const;
     void resolveImpacts();
+    void warmStartAllContacts();
+    void solveAllContacts(const ContactSolveSettings& solve, bool useBias);
     Body virtualStart(int i) const;
     void setVirtualStart(int i, const Body& atImpact, double t);
 
@@ -161,6 +165,11 @@ private:
     std::vector<ContactConstraint> contacts_, previous_;
     Softness softness_, staticSoftness_;  // the contacts' springs for this step (updateContacts)
     std::vector<SolverBody> solver_;
+    std::vector<char> moving_;               // per body: not static (colourContacts)
+    ContactColours colours_;                 // the contacts' solve order, colour by colour
+    std::vector<std::uint64_t> colourUsed_;  // colourContacts' scratch
+    WideContacts wide_;                      // the coloured contacts, four to a block
+    bool wideOn_ = false;                    // settings_.wideContacts, where the CPU has AVX2
     std::vector<ImpactEvent> impactEvents_;
     std::vector<CollisionRecord> impacts_;
     SteppedStepStats stats_;

@@ -1,0 +1,366 @@
+#include "contact_solver_wide.hpp"
+
+namespace impulse {
+
+namespace {
+// An empty lane's body: static, at rest, never written.
+const SolverBody* noBody() {
+    static const SolverBody none{};
+    return &none;
+}
+}  // namespace
+
+// The kernels, compiled for AVX2 (4 doubles to a register) whatever the rest of the build
+// targets; they are called only where the CPU has it (WideContacts::available). They touch
+// plain arrays and built-in vectors only, so that no template of a header (std::vector, Eigen)
+// is instantiated for AVX2 here and then shared, out of line, with code run on any CPU.
+#pragma GCC push_options
+#pragma GCC target("avx2")
+
+namespace {
+
+[[gnu::always_inline]] inline Wide splat(double x) { return x - Wide{}; }  // x - (+0) is x, -0 included
+// std::max(a, b) and std::clamp(v, lo, hi) lane by lane, with the same comparisons (and so the
+// same answer for NaN) as the one-by-one solver's.
+[[gnu::always_inline]] inline Wide maxOf(Wide a, Wide b) { return a < b ? b : a; }
+[[gnu::always_inline]] inline Wide clampOf(Wide v, Wide lo, Wide hi) { return v < lo ? lo : (hi < v ? hi : v); }
+[[gnu::always_inline]] inline bool anyOf(WideMask m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+
+// The two bodies of each lane, as the solver needs them in a pass.
+struct Lanes {
+    Wide vAx, vAy, wA, vBx, vBy, wB;
+    Wide dCentres;        // the centres' displacement since the step's start, along n
+    Wide cA, sA, cB, sB;  // cos and sin of each body's turn since the step's start
+    WideMask pushed{};
+};
+
+// A body's row of four doubles (SolverBody's velocity row at byte 0, its pose row at byte 32) as
+// a vector, and back.
+constexpr int kVelocityRow = 0, kPoseRow = 32;
+[[gnu::always_inline]] inline Wide loadRow(const SolverBody* b, int row) {
+    Wide r;
+    __builtin_memcpy(&r, reinterpret_cast<const char*>(b) + row, sizeof r);
+    return r;
+}
+[[gnu::always_inline]] inline void putVelocityRow(SolverBody* b, Wide r) {
+    __builtin_memcpy(reinterpret_cast<char*>(b) + kVelocityRow, &r, sizeof r);
+}
+
+// Four rows (one per lane) to four columns (one per quantity), and back: a 4x4 transpose.
+struct Columns {
+    Wide c0, c1, c2, c3;
+};
+[[gnu::always_inline]] inline Columns transpose(Wide r0, Wide r1, Wide r2, Wide r3) {
+    using Index = long long __attribute__((vector_size(kLanes * sizeof(long long))));
+    const Wide t0 = __builtin_shuffle(r0, r1, Index{0, 4, 2, 6}), t1 = __builtin_shuffle(r0, r1, Index{1, 5, 3, 7});
+    const Wide t2 = __builtin_shuffle(r2, r3, Index{0, 4, 2, 6}), t3 = __builtin_shuffle(r2, r3, Index{1, 5, 3, 7});
+    return {__builtin_shuffle(t0, t2, Index{0, 1, 4, 5}), __builtin_shuffle(t1, t3, Index{0, 1, 4, 5}),
+            __builtin_shuffle(t0, t2, Index{2, 3, 6, 7}), __builtin_shuffle(t1, t3, Index{2, 3, 6, 7})};
+}
+[[gnu::always_inline]] inline Columns columnsOf(const SolverBody* const (&X)[kLanes], int row) {
+    return transpose(loadRow(X[0], row), loadRow(X[1], row), loadRow(X[2], row), loadRow(X[3], row));
+}
+
+// The bodies of a block's lanes: an empty lane (index -1) reads the resting static noBody.
+struct LaneBodies {
+    const SolverBody* A[kLanes];
+    const SolverBody* B[kLanes];
+};
+[[gnu::always_inline]] inline LaneBodies bodiesOf(const WideBlock& c, const SolverBody* bodies,
+                                                  const SolverBody* none) {
+    LaneBodies x;
+    for (int l = 0; l < kLanes; ++l) {
+        x.A[l] = c.a[l] >= 0 ? bodies + c.a[l] : none;
+        x.B[l] = c.b[l] >= 0 ? bodies + c.b[l] : none;
+    }
+    return x;
+}
+
+[[gnu::always_inline]] inline Lanes gather(const WideBlock& c, const LaneBodies& x, bool positions) {
+    Lanes g;
+    const Columns va = columnsOf(x.A, kVelocityRow), vb = columnsOf(x.B, kVelocityRow);
+    g.vAx = va.c0, g.vAy = va.c1, g.wA = va.c2;
+    g.vBx = vb.c0, g.vBy = vb.c1, g.wB = vb.c2;
+    if (!positions) return g;
+    const Columns pa = columnsOf(x.A, kPoseRow), pb = columnsOf(x.B, kPoseRow);
+    g.dCentres = (pb.c0 - pa.c0) * c.nx + (pb.c1 - pa.c1) * c.ny;
+    g.cA = pa.c2, g.sA = pa.c3, g.cB = pb.c2, g.sB = pb.c3;
+    return g;
+}
+
+// Only moving bodies are written (a static body's velocity never changes): several lanes of
+// one colour may hold the same static body. The velocity row is written whole, its fourth
+// double (SolverBody::unused) with it.
+[[gnu::always_inline]] inline void scatter(const WideBlock& c, const Lanes& g, SolverBody* bodies, const char* moving) {
+    const Wide zero{};
+    const Columns ra = transpose(g.vAx, g.vAy, g.wA, zero), rb = transpose(g.vBx, g.vBy, g.wB, zero);
+    const Wide rowsA[kLanes] = {ra.c0, ra.c1, ra.c2, ra.c3}, rowsB[kLanes] = {rb.c0, rb.c1, rb.c2, rb.c3};
+    for (int l = 0; l < kLanes; ++l) {
+        if (c.a[l] >= 0 && moving[c.a[l]]) {
+            putVelocityRow(bodies + c.a[l], rowsA[l]);
+            if (g.pushed[l]) bodies[c.a[l]].pushed = true;
+        }
+        if (c.b[l] >= 0 && moving[c.b[l]]) {
+            putVelocityRow(bodies + c.b[l], rowsB[l]);
+            if (g.pushed[l]) bodies[c.b[l]].pushed = true;
+        }
+    }
+}
+
+[[gnu::always_inline]] inline Wide separationOf(const WidePoint& p, const Lanes& g) {
+    const Wide shiftA = (g.cA - 1) * p.rdA + g.sA * p.rnA;
+    const Wide shiftB = (g.cB - 1) * p.rdB + g.sB * p.rnB;
+    return p.baseSeparation + g.dCentres + shiftB - shiftA;
+}
+
+// contact_solver.cpp's rowBias, lane by lane.
+struct WideRow {
+    Wide bias, massScale, impulseScale;
+};
+[[gnu::always_inline]] inline WideRow rowOf(Wide sep, const WideBlock& c, const ContactSolveSettings& s, bool useBias) {
+    const WideMask apart = sep > 0;
+    const Wide speculative = sep * s.invH;
+    const Wide one = splat(1), zero{};
+    if (!useBias) return {apart ? speculative : zero, one, zero};
+    const Wide floor = splat(-s.pushoutSpeed);
+    const Wide soft = maxOf(c.biasRate * sep, floor);
+    return {apart ? speculative : soft, apart ? one : c.massScale, apart ? zero : c.impulseScale};
+}
+
+[[gnu::always_inline]] inline Wide normalVelocity(const Lanes& g, const WideBlock& c, const Wide& rnA, const Wide& rnB) {
+    return (g.vBx - g.vAx) * c.nx + (g.vBy - g.vAy) * c.ny + g.wB * rnB - g.wA * rnA;
+}
+
+// An impulse j along (dx, dy) at arms with moments (rA x d, rB x d), in the lanes where it is
+// not zero: the one-by-one solver skips a zero impulse, which leaves -0 as -0.
+[[gnu::always_inline]] inline void applyRow(Lanes& g, const WideBlock& c, Wide j, Wide dx, Wide dy, Wide mA, Wide mB) {
+    const WideMask on = j != 0;
+    g.vAx = on ? g.vAx - c.invMassA * j * dx : g.vAx;
+    g.vAy = on ? g.vAy - c.invMassA * j * dy : g.vAy;
+    g.wA = on ? g.wA - c.invIA * j * mA : g.wA;
+    g.vBx = on ? g.vBx + c.invMassB * j * dx : g.vBx;
+    g.vBy = on ? g.vBy + c.invMassB * j * dy : g.vBy;
+    g.wB = on ? g.wB + c.invIB * j * mB : g.wB;
+    g.pushed |= on;
+}
+
+// The two-point block solve (contact_solver.cpp's solveBlock), in the lanes of `active`.
+// Returns the lanes it solved; the others are left as they were.
+[[gnu::always_inline]] inline WideMask solveBlockRows(WideBlock& c, Lanes& g, const ContactSolveSettings& s, bool useBias, WideMask active) {
+    WidePoint& p1 = c.p[0];
+    WidePoint& p2 = c.p[1];
+    const WideRow r1 = rowOf(separationOf(p1, g), c, s, useBias);
+    const WideRow r2 = rowOf(separationOf(p2, g), c, s, useBias);
+    const Wide k11 = c.k11, k12 = c.k12, k22 = c.k22;
+    const Wide l1 = p1.normalImpulse, l2 = p2.normalImpulse;
+    const Wide b1 = normalVelocity(g, c, p1.rnA, p1.rnB) + r1.bias;
+    const Wide b2 = normalVelocity(g, c, p2.rnA, p2.rnB) + r2.bias;
+    const Wide zero{};
+    // Case 1, both push.
+    const Wide d1 = (k22 * b1 - k12 * b2) * c.invDet, d2 = (k11 * b2 - k12 * b1) * c.invDet;
+    const Wide x1a = (1 - r1.impulseScale) * l1 - r1.massScale * d1;
+    const Wide x2a = (1 - r2.impulseScale) * l2 - r2.massScale * d2;
+    const WideMask case1 = (x1a >= 0) & (x2a >= 0);
+    // Case 2, only point 1 pushes.
+    const Wide x1b = (1 - r1.impulseScale) * l1 - r1.massScale * (b1 - k12 * l2) / k11;
+    const WideMask case2 = (x1b >= 0) & (b2 + k12 * (x1b - l1) - k22 * l2 >= 0);
+    // Case 3, only point 2 pushes.
+    const Wide x2c = (1 - r2.impulseScale) * l2 - r2.massScale * (b2 - k12 * l1) / k22;
+    const WideMask case3 = (x2c >= 0) & (b1 + k12 * (x2c - l2) - k11 * l1 >= 0);
+    // Case 4, neither.
+    const WideMask case4 = (b1 - k11 * l1 - k12 * l2 >= 0) & (b2 - k12 * l1 - k22 * l2 >= 0);
+    const WideMask solved = active & (case1 | case2 | case3 | case4);
+    const Wide x1 = case1 ? x1a : (case2 ? x1b : zero);
+    const Wide x2 = case1 ? x2a : (case2 ? zero : (case3 ? x2c : zero));
+    const Wide n1 = solved ? x1 : l1, n2 = solved ? x2 : l2;
+    const Wide j1 = n1 - l1, j2 = n2 - l2;
+    p1.normalImpulse = n1, p2.normalImpulse = n2;
+    p1.maxNormalImpulse = solved ? maxOf(p1.maxNormalImpulse, j1) : p1.maxNormalImpulse;
+    p2.maxNormalImpulse = solved ? maxOf(p2.maxNormalImpulse, j2) : p2.maxNormalImpulse;
+    // The block always applies its impulses (zero ones too), as solveBlock does.
+    const Wide P = j1 + j2;
+    const Wide mA = j1 * p1.rnA + j2 * p2.rnA, mB = j1 * p1.rnB + j2 * p2.rnB;
+    g.vAx = solved ? g.vAx - c.invMassA * P * c.nx : g.vAx;
+    g.vAy = solved ? g.vAy - c.invMassA * P * c.ny : g.vAy;
+    g.wA = solved ? g.wA - c.invIA * mA : g.wA;
+    g.vBx = solved ? g.vBx + c.invMassB * P * c.nx : g.vBx;
+    g.vBy = solved ? g.vBy + c.invMassB * P * c.ny : g.vBy;
+    g.wB = solved ? g.wB + c.invIB * mB : g.wB;
+    g.pushed |= solved & ((n1 != l1) | (n2 != l2));
+    return solved;
+}
+
+// One point's normal row, in the lanes of `active` (contact_solver.cpp's one-by-one solve).
+[[gnu::always_inline]] inline void solveNormalRow(WideBlock& c, WidePoint& p, Lanes& g, const ContactSolveSettings& s, bool useBias,
+                    WideMask active) {
+    const WideRow r = rowOf(separationOf(p, g), c, s, useBias);
+    const Wide vn = normalVelocity(g, c, p.rnA, p.rnB);
+    const Wide fresh = maxOf(p.normalImpulse - p.normalMass * r.massScale * (vn + r.bias) - r.impulseScale * p.normalImpulse, Wide{});
+    const Wide j = active ? fresh - p.normalImpulse : Wide{};
+    p.normalImpulse = active ? fresh : p.normalImpulse;
+    p.maxNormalImpulse = active ? maxOf(p.maxNormalImpulse, j) : p.maxNormalImpulse;
+    applyRow(g, c, j, c.nx, c.ny, p.rnA, p.rnB);
+}
+
+[[gnu::always_inline]] inline void solveFrictionRow(WideBlock& c, WidePoint& p, Lanes& g, WideMask active) {
+    const Wide tx = c.ny, ty = -c.nx;
+    const Wide vt = (g.vBx - g.vAx) * tx + (g.vBy - g.vAy) * ty + g.wB * p.rtB - g.wA * p.rtA;
+    const Wide limit = c.friction * p.normalImpulse;
+    const Wide fresh = clampOf(p.tangentImpulse - p.tangentMass * vt, -limit, limit);
+    const Wide j = active ? fresh - p.tangentImpulse : Wide{};
+    p.tangentImpulse = active ? fresh : p.tangentImpulse;
+    applyRow(g, c, j, tx, ty, p.rtA, p.rtB);
+}
+
+
+void warmStartBlocks(const WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving,
+                     const SolverBody* none) {
+    for (size_t i = 0; i < count; ++i) {
+        const WideBlock& c = blocks[i];
+        Lanes g = gather(c, bodiesOf(c, bodies, none), false);
+        const Wide tx = c.ny, ty = -c.nx;
+        for (int q = 0; q < (c.twoPoints ? 2 : 1); ++q) {
+            const WidePoint& p = c.p[q];
+            // P = lambda n + tau t, and its moments lambda (r x n) + tau (r x t).
+            const WideMask on = p.valid & ((p.normalImpulse != 0) | (p.tangentImpulse != 0));
+            const Wide Px = p.normalImpulse * c.nx + p.tangentImpulse * tx;
+            const Wide Py = p.normalImpulse * c.ny + p.tangentImpulse * ty;
+            const Wide mA = p.normalImpulse * p.rnA + p.tangentImpulse * p.rtA;
+            const Wide mB = p.normalImpulse * p.rnB + p.tangentImpulse * p.rtB;
+            g.vAx = on ? g.vAx - c.invMassA * Px : g.vAx;
+            g.vAy = on ? g.vAy - c.invMassA * Py : g.vAy;
+            g.wA = on ? g.wA - c.invIA * mA : g.wA;
+            g.vBx = on ? g.vBx + c.invMassB * Px : g.vBx;
+            g.vBy = on ? g.vBy + c.invMassB * Py : g.vBy;
+            g.wB = on ? g.wB + c.invIB * mB : g.wB;
+            g.pushed |= on;
+        }
+        scatter(c, g, bodies, moving);
+    }
+}
+
+void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving, const SolverBody* none,
+                 const ContactSolveSettings& s, bool useBias) {
+    const bool friction = s.friction && !useBias;
+    for (size_t i = 0; i < count; ++i) {
+        WideBlock& c = blocks[i];
+        Lanes g = gather(c, bodiesOf(c, bodies, none), true);
+        // A block's rows that no lane needs are skipped: a lane without them would do nothing.
+        const int points = c.twoPoints ? 2 : 1;
+        WideMask blocked{};
+        if (c.anyBlock) blocked = solveBlockRows(c, g, s, useBias, c.block);
+        const WideMask single = ~blocked;
+        if (anyOf(single & c.p[0].valid))
+            for (int k = 0; k < points; ++k) {
+                WidePoint& p = c.p[s.reverse ? points - 1 - k : k];
+                solveNormalRow(c, p, g, s, useBias, single & p.valid);
+            }
+        if (friction && c.anyFriction) {
+            const WideMask rough = c.friction != 0;
+            for (int k = 0; k < points; ++k) {
+                WidePoint& p = c.p[s.reverse ? points - 1 - k : k];
+                solveFrictionRow(c, p, g, rough & p.valid);
+            }
+        }
+        scatter(c, g, bodies, moving);
+    }
+}
+
+}  // namespace
+
+#pragma GCC pop_options
+
+bool WideContacts::available() { return __builtin_cpu_supports("avx2"); }
+
+void WideContacts::load(const std::vector<ContactConstraint>& contacts, const ContactColours& colours,
+                        const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation) {
+    moving_ = &moving;
+    blocks_.clear();
+    const int coloured = colours.colourCount() - 1;  // the last colour is the overflow
+    for (int k = 0; k < coloured; ++k) {
+        // Within a colour the order is free: the two-point contacts first, so that the blocks
+        // of one-point contacts (every contact of a pile of balls) skip the second point's rows.
+        packed_.clear();
+        for (int pass = 0; pass < 2; ++pass)
+            for (int n = colours.start[k]; n < colours.start[k + 1]; ++n)
+                if ((contacts[colours.order[n]].pointCount == 2) == (pass == 0)) packed_.push_back(colours.order[n]);
+        for (size_t first = 0; first < packed_.size(); first += kLanes) {
+            WideBlock& w = blocks_.emplace_back();
+            for (int l = 0; l < kLanes; ++l) {
+                const int i = first + l < packed_.size() ? packed_[first + l] : -1;
+                w.contact[l] = i;
+                if (i < 0) {
+                    // An empty lane: no points, and a K that divides without trouble.
+                    w.a[l] = w.b[l] = -1;
+                    w.nx[l] = 1, w.ny[l] = 0, w.friction[l] = 0;
+                    w.biasRate[l] = 0, w.massScale[l] = 1, w.impulseScale[l] = 0;
+                    w.invMassA[l] = w.invIA[l] = w.invMassB[l] = w.invIB[l] = 0;
+                    w.k11[l] = w.k22[l] = 1, w.k12[l] = 0, w.invDet[l] = 1;
+                    w.block[l] = 0;
+                    for (WidePoint& p : w.p) {
+                        p.rnA[l] = p.rnB[l] = p.rtA[l] = p.rtB[l] = p.rdA[l] = p.rdB[l] = 0;
+                        p.baseSeparation[l] = 1, p.normalMass[l] = p.tangentMass[l] = 0;
+                        p.normalImpulse[l] = p.tangentImpulse[l] = p.maxNormalImpulse[l] = 0;
+                        p.valid[l] = 0;
+                    }
+                    continue;
+                }
+                const ContactConstraint& c = contacts[i];
+                const SolverBody &A = bodies[c.a], &B = bodies[c.b];
+                w.a[l] = c.a, w.b[l] = c.b;
+                w.nx[l] = c.normal.x(), w.ny[l] = c.normal.y(), w.friction[l] = c.friction;
+                w.biasRate[l] = c.softness.biasRate, w.massScale[l] = c.softness.massScale;
+                w.impulseScale[l] = c.softness.impulseScale;
+                w.invMassA[l] = A.invMass, w.invMassB[l] = B.invMass;
+                w.invIA[l] = rotation ? A.invI : 0.0, w.invIB[l] = rotation ? B.invI : 0.0;
+                w.k11[l] = c.block ? c.k11 : 1, w.k12[l] = c.block ? c.k12 : 0, w.k22[l] = c.block ? c.k22 : 1;
+                w.invDet[l] = c.block ? c.invDet : 1;
+                w.block[l] = c.block ? -1 : 0;
+                for (int q = 0; q < 2; ++q) {
+                    WidePoint& p = w.p[q];
+                    const ContactPointConstraint& cp = c.points[q];
+                    const bool has = q < c.pointCount;
+                    p.rnA[l] = cp.rnA, p.rnB[l] = cp.rnB, p.rtA[l] = cp.rtA, p.rtB[l] = cp.rtB;
+                    p.rdA[l] = cp.rdA, p.rdB[l] = cp.rdB;
+                    p.baseSeparation[l] = has ? cp.baseSeparation : 1;
+                    p.normalMass[l] = cp.normalMass, p.tangentMass[l] = cp.tangentMass;
+                    p.normalImpulse[l] = has ? cp.normalImpulse : 0;
+                    p.tangentImpulse[l] = has ? cp.tangentImpulse : 0;
+                    p.maxNormalImpulse[l] = has ? cp.maxNormalImpulse : 0;
+                    p.valid[l] = has ? -1 : 0;
+                }
+            }
+            w.twoPoints = w.anyBlock = w.anyFriction = false;
+            for (int l = 0; l < kLanes; ++l) {
+                w.twoPoints |= w.p[1].valid[l] != 0;
+                w.anyBlock |= w.block[l] != 0;
+                w.anyFriction |= w.friction[l] != 0;
+            }
+        }
+    }
+    overflow_ = std::span<const int>(colours.order).subspan(size_t(colours.start[coloured]));
+}
+
+
+void WideContacts::warmStart(std::vector<SolverBody>& bodies) const {
+    warmStartBlocks(blocks_.data(), blocks_.size(), bodies.data(), moving_->data(), noBody());
+}
+
+void WideContacts::solve(std::vector<SolverBody>& bodies, const ContactSolveSettings& s, bool useBias) {
+    solveBlocks(blocks_.data(), blocks_.size(), bodies.data(), moving_->data(), noBody(), s, useBias);
+}
+
+void WideContacts::store(std::vector<ContactConstraint>& contacts) const {
+    for (const WideBlock& w : blocks_)
+        for (int l = 0; l < kLanes; ++l) {
+            if (w.contact[l] < 0) continue;
+            ContactConstraint& c = contacts[w.contact[l]];
+            for (int q = 0; q < c.pointCount; ++q) {
+                c.points[q].normalImpulse = w.p[q].normalImpulse[l];
+                c.points[q].tangentImpulse = w.p[q].tangentImpulse[l];
+                c.points[q].maxNormalImpulse = w.p[q].maxNormalImpulse[l];
+            }
+        }
+}
+
+}  // namespace impulse

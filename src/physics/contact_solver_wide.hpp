@@ -1,0 +1,75 @@
+// The soft step's contact rows solved four contacts at a time (Box2D v3's wide contact solver,
+// in double precision). The graph colouring (contact_colouring.hpp) puts contacts that share no
+// moving body in one colour; each colour's contacts are packed four to a block, one per lane of
+// a 4-wide vector, and a block is solved with the same arithmetic in every lane as one contact
+// is solved on its own (contact_solver.cpp: the two-point block solve, the points one by one
+// when it does not apply, friction in the relax pass only).
+//
+// Determinism: the contacts of one colour are independent, so neither the order of the blocks
+// within a colour nor the vector width changes a bit of the result. The vectors are GCC's
+// vector extensions; compiled for SSE2 (the baseline) a 4-wide vector is two registers, and a
+// lane does the same IEEE operations whatever the instruction set (no fused multiply-add:
+// -ffp-contract=off), so every machine gets the same bits.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "contact_colouring.hpp"
+#include "contact_solver.hpp"
+
+namespace impulse {
+
+constexpr int kLanes = 4;
+// Aligned to their size explicitly: without AVX enabled GCC aligns vectors to 16 bytes at most,
+// and the AVX2 kernels load them as 32-byte aligned.
+using Wide = double __attribute__((vector_size(kLanes * sizeof(double)), aligned(kLanes * sizeof(double))));
+using WideMask = long long __attribute__((vector_size(kLanes * sizeof(long long)), aligned(kLanes * sizeof(long long))));
+static_assert(alignof(Wide) == 32 && alignof(WideMask) == 32);
+
+struct WidePoint {
+    Wide rnA, rnB, rtA, rtB, rdA, rdB;  // the arms' cross and dot products with n and t
+    Wide baseSeparation, normalMass, tangentMass;
+    Wide normalImpulse, tangentImpulse, maxNormalImpulse;
+    WideMask valid;  // the lane's contact has this point
+};
+
+struct WideBlock {
+    int contact[kLanes];  // index into the contacts, -1 for an empty lane
+    int a[kLanes], b[kLanes];  // body indices (an empty lane: -1)
+    Wide nx, ny, friction;
+    Wide biasRate, massScale, impulseScale;  // the contact's spring (Softness)
+    Wide invMassA, invIA, invMassB, invIB;
+    Wide k11, k12, k22, invDet;  // the two normal rows' effective-mass matrix (prepareContacts)
+    WideMask block;              // two points and a well-conditioned K
+    WidePoint p[2];
+    bool twoPoints, anyBlock, anyFriction;  // some lane has a second point, a block solve, friction
+};
+
+class WideContacts {
+public:
+    // The kernels need AVX2; without it the stepped solver solves the same colours one contact
+    // at a time (solveContacts over ContactColours::order), which gives the same bits.
+    static bool available();
+    // Packs the coloured contacts (every colour but the overflow) into blocks, from prepared
+    // contacts (prepareContacts) and the bodies' masses. `moving` (per body: not static) must
+    // outlive the step: only moving bodies are written.
+    void load(const std::vector<ContactConstraint>& contacts, const ContactColours& colours,
+              const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation);
+    // warmStartContacts and solveContacts for the packed contacts: the same bits as those
+    // solving the contacts one by one in the colours' order (tests/test_contact_solver_wide.cpp).
+    void warmStart(std::vector<SolverBody>& bodies) const;
+    void solve(std::vector<SolverBody>& bodies, const ContactSolveSettings& s, bool useBias);
+    // Writes each packed contact's accumulated impulses back to its ContactConstraint.
+    void store(std::vector<ContactConstraint>& contacts) const;
+    // The contacts left to the one-by-one solver: the colouring's overflow.
+    std::span<const int> overflow() const { return overflow_; }
+
+private:
+    std::vector<WideBlock> blocks_;
+    std::vector<int> packed_;  // load's scratch: one colour's contacts in block order
+    std::span<const int> overflow_;
+    const std::vector<char>* moving_ = nullptr;
+};
+
+}  // namespace impulse
