@@ -125,3 +125,9 @@ set_tests_properties("install: the installed impulse runs from anywhere" PROPERT
 # real comparison needs Box2D v3, which is outside the project). Exits 77 (skipped) without jq.
 add_test(NAME "bench-vs-v3.sh: the goal table from known figures" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_vs_v3_test.sh)
 set_tests_properties("bench-vs-v3.sh: the goal table from known figures" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# The wide contact solver's AVX2 code stays inside its kernels, so the program runs on a CPU
+# without AVX2 (where those kernels are never called). Exits 77 (skipped) without objdump.
+add_test(NAME "avx2: AVX code only in the wide contact solver's kernels"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/avx2_confined_test.sh $<TARGET_FILE:impulse>)
+set_tests_properties("avx2: AVX code only in the wide contact solver's kernels" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -146,7 +146,8 @@ TEST_CASE("wide contact solve: four contacts at a time give the same bits as one
                 std::vector<std::uint64_t> scratch;
                 colourContacts(one.contacts, one.moving, colours, scratch);
                 WideContacts w;
-                w.load(wide.contacts, colours, wide.bodies, wide.moving, rotation);
+                w.load(wide.contacts, colours, wide.bodies, wide.moving, rotation, true);
+                prepareContacts(wide.contacts, w.overflow(), wide.bodies, rotation, true);
                 CHECK(w.overflow().empty() == (n == 300));
                 ContactSolveSettings s;
                 s.invH = 240;

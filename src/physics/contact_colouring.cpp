@@ -11,24 +11,26 @@ void colourContacts(const std::vector<ContactConstraint>& contacts, const std::v
     auto take = [&](int k, int body) {
         if (moving[body]) used[k * words + body / 64] |= std::uint64_t(1) << (body % 64);
     };
-    // Colour of each contact, K for the overflow; then a counting sort into order.
-    std::vector<int>& order = out.order;
-    order.resize(contacts.size());
+    // Colour of each contact, K for the overflow; then a counting sort into order. No
+    // allocation once the vectors have grown.
+    std::vector<int>& colour = out.colour;
+    colour.resize(contacts.size());
     int count[K + 1] = {};
     for (size_t i = 0; i < contacts.size(); ++i) {
         const int a = contacts[i].a, b = contacts[i].b;
         int k = 0;
         while (k < K && (taken(k, a) || taken(k, b))) ++k;
         if (k < K) take(k, a), take(k, b);
-        order[i] = k;
+        colour[i] = k;
         ++count[k];
     }
-    out.start.assign(K + 2, 0);
+    out.start.resize(K + 2);
+    out.start[0] = 0;
     for (int k = 0; k <= K; ++k) out.start[k + 1] = out.start[k] + count[k];
-    std::vector<int> fill(out.start.begin(), out.start.end() - 1);
-    std::vector<int> sorted(contacts.size());
-    for (size_t i = 0; i < contacts.size(); ++i) sorted[fill[order[i]]++] = int(i);
-    order.swap(sorted);
+    int fill[K + 1];
+    for (int k = 0; k <= K; ++k) fill[k] = out.start[k];
+    out.order.resize(contacts.size());
+    for (size_t i = 0; i < contacts.size(); ++i) out.order[fill[colour[i]]++] = int(i);
 }
 
 }  // namespace impulse

@@ -18,6 +18,7 @@ struct ContactColours {
     // solved one after the other (they may share bodies).
     std::vector<int> order;
     std::vector<int> start;
+    std::vector<int> colour;  // of each contact (kColours: the overflow)
     static constexpr int kColours = 24;  // Box2D v3's b2_graphColorCount
     int colourCount() const { return int(start.size()) - 1; }
 };

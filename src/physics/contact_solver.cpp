@@ -133,38 +133,43 @@ bool solveBlock(ContactConstraint& c, const SolverBody& A, const SolverBody& B, 
 
 }  // namespace
 
+void prepareContact(ContactConstraint& c, const SolverBody& A, const SolverBody& B, bool rotation, bool warmStart) {
+    const Vec2 t = tangentOf(c.normal);
+    for (int i = 0; i < c.pointCount; ++i) {
+        ContactPointConstraint& cp = c.points[i];
+        cp.normalMass = effectiveMass(A, B, cp, c.normal, rotation);
+        cp.tangentMass = effectiveMass(A, B, cp, t, rotation);
+        cp.maxNormalImpulse = 0;
+        cp.rnA = cross(cp.rA, c.normal), cp.rnB = cross(cp.rB, c.normal);
+        cp.rtA = cross(cp.rA, t), cp.rtB = cross(cp.rB, t);
+        cp.rdA = cp.rA.dot(c.normal), cp.rdB = cp.rB.dot(c.normal);
+        // Saved before gravity acts in this step, so the bounce does not gain the speed
+        // gravity adds during the step (the cause of Box2D 2.4's growing bounces).
+        cp.relativeVelocity = relativeVelocity(A, B, cp).dot(c.normal);
+        if (!warmStart) cp.normalImpulse = cp.tangentImpulse = 0;
+    }
+    c.block = false;
+    if (c.pointCount == 2) {
+        const double mA = A.invMass, iA = rotation ? A.invI : 0.0;
+        const double mB = B.invMass, iB = rotation ? B.invI : 0.0;
+        const ContactPointConstraint &p1 = c.points[0], &p2 = c.points[1];
+        c.k11 = mA + mB + iA * p1.rnA * p1.rnA + iB * p1.rnB * p1.rnB;
+        c.k22 = mA + mB + iA * p2.rnA * p2.rnA + iB * p2.rnB * p2.rnB;
+        c.k12 = mA + mB + iA * p1.rnA * p2.rnA + iB * p1.rnB * p2.rnB;
+        const double det = c.k11 * c.k22 - c.k12 * c.k12;
+        c.block = c.k11 * c.k11 < 1000 * det;  // else the two rows are nearly one
+        c.invDet = c.block ? 1 / det : 0.0;
+    }
+}
+
 void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector<SolverBody>& bodies,
                      bool rotation, bool warmStart) {
-    for (ContactConstraint& c : contacts) {
-        const SolverBody& A = bodies[c.a];
-        const SolverBody& B = bodies[c.b];
-        const Vec2 t = tangentOf(c.normal);
-        for (int i = 0; i < c.pointCount; ++i) {
-            ContactPointConstraint& cp = c.points[i];
-            cp.normalMass = effectiveMass(A, B, cp, c.normal, rotation);
-            cp.tangentMass = effectiveMass(A, B, cp, t, rotation);
-            cp.maxNormalImpulse = 0;
-            cp.rnA = cross(cp.rA, c.normal), cp.rnB = cross(cp.rB, c.normal);
-            cp.rtA = cross(cp.rA, t), cp.rtB = cross(cp.rB, t);
-            cp.rdA = cp.rA.dot(c.normal), cp.rdB = cp.rB.dot(c.normal);
-            // Saved before gravity acts in this step, so the bounce does not gain the speed
-            // gravity adds during the step (the cause of Box2D 2.4's growing bounces).
-            cp.relativeVelocity = relativeVelocity(A, B, cp).dot(c.normal);
-            if (!warmStart) cp.normalImpulse = cp.tangentImpulse = 0;
-        }
-        c.block = false;
-        if (c.pointCount == 2) {
-            const double mA = A.invMass, iA = rotation ? A.invI : 0.0;
-            const double mB = B.invMass, iB = rotation ? B.invI : 0.0;
-            const ContactPointConstraint &p1 = c.points[0], &p2 = c.points[1];
-            c.k11 = mA + mB + iA * p1.rnA * p1.rnA + iB * p1.rnB * p1.rnB;
-            c.k22 = mA + mB + iA * p2.rnA * p2.rnA + iB * p2.rnB * p2.rnB;
-            c.k12 = mA + mB + iA * p1.rnA * p2.rnA + iB * p1.rnB * p2.rnB;
-            const double det = c.k11 * c.k22 - c.k12 * c.k12;
-            c.block = c.k11 * c.k11 < 1000 * det;  // else the two rows are nearly one
-            c.invDet = c.block ? 1 / det : 0.0;
-        }
-    }
+    for (ContactConstraint& c : contacts) prepareContact(c, bodies[c.a], bodies[c.b], rotation, warmStart);
+}
+
+void prepareContacts(std::vector<ContactConstraint>& contacts, std::span<const int> order,
+                     const std::vector<SolverBody>& bodies, bool rotation, bool warmStart) {
+    for (const int i : order) prepareContact(contacts[i], bodies[contacts[i].a], bodies[contacts[i].b], rotation, warmStart);
 }
 
 namespace {

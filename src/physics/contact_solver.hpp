@@ -93,8 +93,11 @@ struct ContactSolveSettings {
 };
 
 // Effective masses and saved normal velocities; impulses are kept (warm start) or zeroed.
+void prepareContact(ContactConstraint& c, const SolverBody& A, const SolverBody& B, bool rotation, bool warmStart);
 void prepareContacts(std::vector<ContactConstraint>& contacts, const std::vector<SolverBody>& bodies,
                      bool rotation, bool warmStart);
+void prepareContacts(std::vector<ContactConstraint>& contacts, std::span<const int> order,
+                     const std::vector<SolverBody>& bodies, bool rotation, bool warmStart);
 // Applies the impulses carried over from the last step.
 void warmStartContacts(const std::vector<ContactConstraint>& contacts, std::vector<SolverBody>& bodies,
                        bool rotation);

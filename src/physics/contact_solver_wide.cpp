@@ -161,17 +161,23 @@ struct WideRow {
     const Wide x1a = (1 - r1.impulseScale) * l1 - r1.massScale * d1;
     const Wide x2a = (1 - r2.impulseScale) * l2 - r2.massScale * d2;
     const WideMask case1 = (x1a >= 0) & (x2a >= 0);
-    // Case 2, only point 1 pushes.
-    const Wide x1b = (1 - r1.impulseScale) * l1 - r1.massScale * (b1 - k12 * l2) / k11;
-    const WideMask case2 = (x1b >= 0) & (b2 + k12 * (x1b - l1) - k22 * l2 >= 0);
-    // Case 3, only point 2 pushes.
-    const Wide x2c = (1 - r2.impulseScale) * l2 - r2.massScale * (b2 - k12 * l1) / k22;
-    const WideMask case3 = (x2c >= 0) & (b1 + k12 * (x2c - l2) - k11 * l1 >= 0);
-    // Case 4, neither.
-    const WideMask case4 = (b1 - k11 * l1 - k12 * l2 >= 0) & (b2 - k12 * l1 - k22 * l2 >= 0);
-    const WideMask solved = active & (case1 | case2 | case3 | case4);
-    const Wide x1 = case1 ? x1a : (case2 ? x1b : zero);
-    const Wide x2 = case1 ? x2a : (case2 ? zero : (case3 ? x2c : zero));
+    WideMask solved = active & case1;
+    Wide x1 = x1a, x2 = x2a;
+    // The other cases only where some lane needs them (a resting box's two points both push,
+    // nearly always): skipping them where every lane took case 1 changes no lane's result.
+    if (anyOf(active & ~case1)) {
+        // Case 2, only point 1 pushes.
+        const Wide x1b = (1 - r1.impulseScale) * l1 - r1.massScale * (b1 - k12 * l2) / k11;
+        const WideMask case2 = (x1b >= 0) & (b2 + k12 * (x1b - l1) - k22 * l2 >= 0);
+        // Case 3, only point 2 pushes.
+        const Wide x2c = (1 - r2.impulseScale) * l2 - r2.massScale * (b2 - k12 * l1) / k22;
+        const WideMask case3 = (x2c >= 0) & (b1 + k12 * (x2c - l2) - k11 * l1 >= 0);
+        // Case 4, neither.
+        const WideMask case4 = (b1 - k11 * l1 - k12 * l2 >= 0) & (b2 - k12 * l1 - k22 * l2 >= 0);
+        solved = active & (case1 | case2 | case3 | case4);
+        x1 = case1 ? x1a : (case2 ? x1b : zero);
+        x2 = case1 ? x2a : (case2 ? zero : (case3 ? x2c : zero));
+    }
     const Wide n1 = solved ? x1 : l1, n2 = solved ? x2 : l2;
     const Wide j1 = n1 - l1, j2 = n2 - l2;
     p1.normalImpulse = n1, p2.normalImpulse = n2;
@@ -272,11 +278,17 @@ void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const char
 
 bool WideContacts::available() { return __builtin_cpu_supports("avx2"); }
 
-void WideContacts::load(const std::vector<ContactConstraint>& contacts, const ContactColours& colours,
-                        const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation) {
+void WideContacts::load(std::vector<ContactConstraint>& contacts, const ContactColours& colours,
+                        const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation,
+                        bool warmStart) {
     moving_ = &moving;
-    blocks_.clear();
     const int coloured = colours.colourCount() - 1;  // the last colour is the overflow
+    // Every field of every lane is written below, so the blocks are sized, not cleared (zeroing
+    // 1.4 kB per block took an eighth of the load).
+    size_t count = 0;
+    for (int k = 0; k < coloured; ++k) count += size_t(colours.start[k + 1] - colours.start[k] + kLanes - 1) / kLanes;
+    blocks_.resize(count);
+    size_t next = 0;
     for (int k = 0; k < coloured; ++k) {
         // Within a colour the order is free: the two-point contacts first, so that the blocks
         // of one-point contacts (every contact of a pile of balls) skip the second point's rows.
@@ -285,7 +297,7 @@ void WideContacts::load(const std::vector<ContactConstraint>& contacts, const Co
             for (int n = colours.start[k]; n < colours.start[k + 1]; ++n)
                 if ((contacts[colours.order[n]].pointCount == 2) == (pass == 0)) packed_.push_back(colours.order[n]);
         for (size_t first = 0; first < packed_.size(); first += kLanes) {
-            WideBlock& w = blocks_.emplace_back();
+            WideBlock& w = blocks_[next++];
             for (int l = 0; l < kLanes; ++l) {
                 const int i = first + l < packed_.size() ? packed_[first + l] : -1;
                 w.contact[l] = i;
@@ -305,8 +317,9 @@ void WideContacts::load(const std::vector<ContactConstraint>& contacts, const Co
                     }
                     continue;
                 }
-                const ContactConstraint& c = contacts[i];
+                ContactConstraint& c = contacts[i];
                 const SolverBody &A = bodies[c.a], &B = bodies[c.b];
+                prepareContact(c, A, B, rotation, warmStart);
                 w.a[l] = c.a, w.b[l] = c.b;
                 w.nx[l] = c.normal.x(), w.ny[l] = c.normal.y(), w.friction[l] = c.friction;
                 w.biasRate[l] = c.softness.biasRate, w.massScale[l] = c.softness.massScale;

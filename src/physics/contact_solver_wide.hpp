@@ -51,11 +51,12 @@ public:
     // The kernels need AVX2; without it the stepped solver solves the same colours one contact
     // at a time (solveContacts over ContactColours::order), which gives the same bits.
     static bool available();
-    // Packs the coloured contacts (every colour but the overflow) into blocks, from prepared
-    // contacts (prepareContacts) and the bodies' masses. `moving` (per body: not static) must
-    // outlive the step: only moving bodies are written.
-    void load(const std::vector<ContactConstraint>& contacts, const ContactColours& colours,
-              const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation);
+    // Prepares the coloured contacts (every colour but the overflow: prepareContact, which
+    // writes into each ContactConstraint what the rest of the step reads) and packs them into
+    // blocks, in one pass. `moving` (per body: not static) must outlive the step: only moving
+    // bodies are written.
+    void load(std::vector<ContactConstraint>& contacts, const ContactColours& colours,
+              const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation, bool warmStart);
     // warmStartContacts and solveContacts for the packed contacts: the same bits as those
     // solving the contacts one by one in the colours' order (tests/test_contact_solver_wide.cpp).
     void warmStart(std::vector<SolverBody>& bodies) const;

@@ -160,11 +160,15 @@ bool SteppedWorld::advance(double dt, double end) {
     resolveImpacts();
     if (joints) resolveRopeJerks();
     clock.lap(profile_.impacts);
-    prepareContacts(contacts_, solver_, models_.rotation, settings_.warmStart);
-    // The contacts in colours of independent contacts, solved four at a time; the few left
-    // over (the overflow) one by one after them.
+    // The contacts in colours of independent contacts, solved four at a time (prepared as they
+    // are packed); the few left over (the overflow) one by one after them.
     colourContacts(contacts_, moving_, colours_, colourUsed_);
-    if (wideOn_) wide_.load(contacts_, colours_, solver_, moving_, models_.rotation);
+    if (wideOn_) {
+        wide_.load(contacts_, colours_, solver_, moving_, models_.rotation, settings_.warmStart);
+        prepareContacts(contacts_, wide_.overflow(), solver_, models_.rotation, settings_.warmStart);
+    } else {
+        prepareContacts(contacts_, solver_, models_.rotation, settings_.warmStart);
+    }
     if (joints) joints_.prepare(bodies_, solver_, slop_, settings_.warmStart);
     clock.lap(profile_.prepare);
     for (int k = 0; k < n; ++k) {
