@@ -74,7 +74,8 @@ Problem randomProblem(unsigned seed, int n, int statics, int contacts, bool rota
     return p;
 }
 
-// Every bit of every body's velocity and push flag, and every point's impulses.
+// Every bit of every body's velocity and push flag, and of every point's impulses and of what the
+// prepare gave it.
 void requireSame(const Problem& x, const Problem& y) {
     for (size_t i = 0; i < x.bodies.size(); ++i) {
         INFO("body " << i);
@@ -90,6 +91,9 @@ void requireSame(const Problem& x, const Problem& y) {
             REQUIRE(sameBits(a.normalImpulse, b.normalImpulse));
             REQUIRE(sameBits(a.tangentImpulse, b.tangentImpulse));
             REQUIRE(sameBits(a.maxNormalImpulse, b.maxNormalImpulse));
+            REQUIRE(sameBits(a.normalMass, b.normalMass));
+            REQUIRE(sameBits(a.tangentMass, b.tangentMass));
+            REQUIRE(sameBits(a.relativeVelocity, b.relativeVelocity));
         }
 }
 
@@ -142,6 +146,9 @@ TEST_CASE("wide contact solve: four contacts at a time give the same bits as one
             for (const auto [n, m] : {std::pair(20, 300), std::pair(300, 400)}) {
                 Problem one = randomProblem(seed, n, 3, m, rotation);
                 Problem wide = one;
+                // What the prepare gives is left for the wide path to find again.
+                for (ContactConstraint& c : wide.contacts)
+                    for (ContactPointConstraint& cp : c.points) cp.normalMass = cp.tangentMass = cp.relativeVelocity = NAN;
                 ContactColours colours;
                 std::vector<std::uint64_t> scratch;
                 colourContacts(one.contacts, one.moving, colours, scratch);

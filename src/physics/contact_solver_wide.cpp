@@ -219,6 +219,45 @@ struct WideRow {
 }
 
 
+// prepareContact (contact_solver.cpp) lane by lane, with its association of every sum: the
+// arms' products with n and t, the effective masses 1 / k (0 where k = 0), the normal velocity
+// at the step's start, and the two-point K with its conditioning test. The rotation terms are
+// always in: with rotation off the inverse inertias are 0 and add nothing, bit for bit.
+[[gnu::always_inline]] inline Wide inverseOrZero(Wide k) { return k > 0 ? 1 / k : Wide{}; }
+
+void prepareBlocks(WideBlock* blocks, size_t count, const SolverBody* bodies, const SolverBody* none) {
+    for (size_t i = 0; i < count; ++i) {
+        WideBlock& c = blocks[i];
+        const Lanes g = gather(c, bodiesOf(c, bodies, none), false);
+        const Wide tx = c.ny, ty = -c.nx;
+        const Wide mA = c.invMassA, mB = c.invMassB, iA = c.invIA, iB = c.invIB;
+        for (int q = 0; q < 2; ++q) {
+            WidePoint& p = c.p[q];
+            p.rnA = p.rAx * c.ny - p.rAy * c.nx, p.rnB = p.rBx * c.ny - p.rBy * c.nx;
+            p.rtA = p.rAx * ty - p.rAy * tx, p.rtB = p.rBx * ty - p.rBy * tx;
+            p.rdA = p.rAx * c.nx + p.rAy * c.ny, p.rdB = p.rBx * c.nx + p.rBy * c.ny;
+            p.normalMass = inverseOrZero((mA + mB) + (iA * p.rnA * p.rnA + iB * p.rnB * p.rnB));
+            p.tangentMass = inverseOrZero((mA + mB) + (iA * p.rtA * p.rtA + iB * p.rtB * p.rtB));
+            p.maxNormalImpulse = Wide{};
+            // (vB + wB x rB) - (vA + wA x rA), along n; w x r = (-w r.y, w r.x).
+            const Wide dvx = (g.vBx + -g.wB * p.rBy) - (g.vAx + -g.wA * p.rAy);
+            const Wide dvy = (g.vBy + g.wB * p.rBx) - (g.vAy + g.wA * p.rAx);
+            p.relativeVelocity = dvx * c.nx + dvy * c.ny;
+        }
+        const WidePoint &p1 = c.p[0], &p2 = c.p[1];
+        const Wide k11 = mA + mB + iA * p1.rnA * p1.rnA + iB * p1.rnB * p1.rnB;
+        const Wide k22 = mA + mB + iA * p2.rnA * p2.rnA + iB * p2.rnB * p2.rnB;
+        const Wide k12 = mA + mB + iA * p1.rnA * p2.rnA + iB * p1.rnB * p2.rnB;
+        const Wide det = k11 * k22 - k12 * k12;
+        c.block = p2.valid & (k11 * k11 < 1000 * det);  // else the two rows are nearly one
+        // The other lanes get a K that divides without trouble (their block rows are masked).
+        const Wide one = splat(1);
+        c.k11 = c.block ? k11 : one, c.k12 = c.block ? k12 : Wide{}, c.k22 = c.block ? k22 : one;
+        c.invDet = c.block ? 1 / det : one;
+        c.anyBlock = anyOf(c.block);
+    }
+}
+
 void warmStartBlocks(const WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving,
                      const SolverBody* none) {
     for (size_t i = 0; i < count; ++i) {
@@ -278,7 +317,7 @@ void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const char
 
 bool WideContacts::available() { return __builtin_cpu_supports("avx2"); }
 
-void WideContacts::load(std::vector<ContactConstraint>& contacts, const ContactColours& colours,
+void WideContacts::load(const std::vector<ContactConstraint>& contacts, const ContactColours& colours,
                         const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation,
                         bool warmStart) {
     moving_ = &moving;
@@ -302,58 +341,49 @@ void WideContacts::load(std::vector<ContactConstraint>& contacts, const ContactC
                 const int i = first + l < packed_.size() ? packed_[first + l] : -1;
                 w.contact[l] = i;
                 if (i < 0) {
-                    // An empty lane: no points, and a K that divides without trouble.
+                    // An empty lane: no points, no mass, a normal of length 1.
                     w.a[l] = w.b[l] = -1;
                     w.nx[l] = 1, w.ny[l] = 0, w.friction[l] = 0;
                     w.biasRate[l] = 0, w.massScale[l] = 1, w.impulseScale[l] = 0;
                     w.invMassA[l] = w.invIA[l] = w.invMassB[l] = w.invIB[l] = 0;
-                    w.k11[l] = w.k22[l] = 1, w.k12[l] = 0, w.invDet[l] = 1;
-                    w.block[l] = 0;
                     for (WidePoint& p : w.p) {
-                        p.rnA[l] = p.rnB[l] = p.rtA[l] = p.rtB[l] = p.rdA[l] = p.rdB[l] = 0;
-                        p.baseSeparation[l] = 1, p.normalMass[l] = p.tangentMass[l] = 0;
-                        p.normalImpulse[l] = p.tangentImpulse[l] = p.maxNormalImpulse[l] = 0;
+                        p.rAx[l] = p.rAy[l] = p.rBx[l] = p.rBy[l] = 0;
+                        p.baseSeparation[l] = 1;
+                        p.normalImpulse[l] = p.tangentImpulse[l] = 0;
                         p.valid[l] = 0;
                     }
                     continue;
                 }
-                ContactConstraint& c = contacts[i];
+                const ContactConstraint& c = contacts[i];
                 const SolverBody &A = bodies[c.a], &B = bodies[c.b];
-                prepareContact(c, A, B, rotation, warmStart);
                 w.a[l] = c.a, w.b[l] = c.b;
                 w.nx[l] = c.normal.x(), w.ny[l] = c.normal.y(), w.friction[l] = c.friction;
                 w.biasRate[l] = c.softness.biasRate, w.massScale[l] = c.softness.massScale;
                 w.impulseScale[l] = c.softness.impulseScale;
                 w.invMassA[l] = A.invMass, w.invMassB[l] = B.invMass;
                 w.invIA[l] = rotation ? A.invI : 0.0, w.invIB[l] = rotation ? B.invI : 0.0;
-                w.k11[l] = c.block ? c.k11 : 1, w.k12[l] = c.block ? c.k12 : 0, w.k22[l] = c.block ? c.k22 : 1;
-                w.invDet[l] = c.block ? c.invDet : 1;
-                w.block[l] = c.block ? -1 : 0;
                 for (int q = 0; q < 2; ++q) {
                     WidePoint& p = w.p[q];
                     const ContactPointConstraint& cp = c.points[q];
                     const bool has = q < c.pointCount;
-                    p.rnA[l] = cp.rnA, p.rnB[l] = cp.rnB, p.rtA[l] = cp.rtA, p.rtB[l] = cp.rtB;
-                    p.rdA[l] = cp.rdA, p.rdB[l] = cp.rdB;
+                    p.rAx[l] = has ? cp.rA.x() : 0, p.rAy[l] = has ? cp.rA.y() : 0;
+                    p.rBx[l] = has ? cp.rB.x() : 0, p.rBy[l] = has ? cp.rB.y() : 0;
                     p.baseSeparation[l] = has ? cp.baseSeparation : 1;
-                    p.normalMass[l] = cp.normalMass, p.tangentMass[l] = cp.tangentMass;
-                    p.normalImpulse[l] = has ? cp.normalImpulse : 0;
-                    p.tangentImpulse[l] = has ? cp.tangentImpulse : 0;
-                    p.maxNormalImpulse[l] = has ? cp.maxNormalImpulse : 0;
+                    p.normalImpulse[l] = has && warmStart ? cp.normalImpulse : 0;
+                    p.tangentImpulse[l] = has && warmStart ? cp.tangentImpulse : 0;
                     p.valid[l] = has ? -1 : 0;
                 }
             }
-            w.twoPoints = w.anyBlock = w.anyFriction = false;
+            w.twoPoints = w.anyFriction = false;
             for (int l = 0; l < kLanes; ++l) {
                 w.twoPoints |= w.p[1].valid[l] != 0;
-                w.anyBlock |= w.block[l] != 0;
                 w.anyFriction |= w.friction[l] != 0;
             }
         }
     }
     overflow_ = std::span<const int>(colours.order).subspan(size_t(colours.start[coloured]));
+    prepareBlocks(blocks_.data(), blocks_.size(), bodies.data(), noBody());
 }
-
 
 void WideContacts::warmStart(std::vector<SolverBody>& bodies) const {
     warmStartBlocks(blocks_.data(), blocks_.size(), bodies.data(), moving_->data(), noBody());
@@ -369,6 +399,9 @@ void WideContacts::store(std::vector<ContactConstraint>& contacts) const {
             if (w.contact[l] < 0) continue;
             ContactConstraint& c = contacts[w.contact[l]];
             for (int q = 0; q < c.pointCount; ++q) {
+                c.points[q].normalMass = w.p[q].normalMass[l];
+                c.points[q].tangentMass = w.p[q].tangentMass[l];
+                c.points[q].relativeVelocity = w.p[q].relativeVelocity[l];
                 c.points[q].normalImpulse = w.p[q].normalImpulse[l];
                 c.points[q].tangentImpulse = w.p[q].tangentImpulse[l];
                 c.points[q].maxNormalImpulse = w.p[q].maxNormalImpulse[l];

@@ -28,7 +28,9 @@ using WideMask = long long __attribute__((vector_size(kLanes * sizeof(long long)
 static_assert(alignof(Wide) == 32 && alignof(WideMask) == 32);
 
 struct WidePoint {
+    Wide rAx, rAy, rBx, rBy;            // the arms (prepare's input)
     Wide rnA, rnB, rtA, rtB, rdA, rdB;  // the arms' cross and dot products with n and t
+    Wide relativeVelocity;              // normal velocity at the step's start (for restitution)
     Wide baseSeparation, normalMass, tangentMass;
     Wide normalImpulse, tangentImpulse, maxNormalImpulse;
     WideMask valid;  // the lane's contact has this point
@@ -51,17 +53,19 @@ public:
     // The kernels need AVX2; without it the stepped solver solves the same colours one contact
     // at a time (solveContacts over ContactColours::order), which gives the same bits.
     static bool available();
-    // Prepares the coloured contacts (every colour but the overflow: prepareContact, which
-    // writes into each ContactConstraint what the rest of the step reads) and packs them into
-    // blocks, in one pass. `moving` (per body: not static) must outlive the step: only moving
-    // bodies are written.
-    void load(std::vector<ContactConstraint>& contacts, const ContactColours& colours,
+    // Packs the coloured contacts (every colour but the overflow) into blocks, then prepares
+    // them four at a time: prepareContact's arithmetic lane by lane, so the same bits. `moving`
+    // (per body: not static) must outlive the step: only moving bodies are written. The
+    // prepared masses and speeds reach the ContactConstraints with store().
+    void load(const std::vector<ContactConstraint>& contacts, const ContactColours& colours,
               const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation, bool warmStart);
     // warmStartContacts and solveContacts for the packed contacts: the same bits as those
     // solving the contacts one by one in the colours' order (tests/test_contact_solver_wide.cpp).
     void warmStart(std::vector<SolverBody>& bodies) const;
     void solve(std::vector<SolverBody>& bodies, const ContactSolveSettings& s, bool useBias);
-    // Writes each packed contact's accumulated impulses back to its ContactConstraint.
+    // Writes each packed contact's accumulated impulses back to its ContactConstraint, with what
+    // the prepare found and the rest of the step reads (normal and tangent masses, the normal
+    // velocity at the step's start).
     void store(std::vector<ContactConstraint>& contacts) const;
     // The contacts left to the one-by-one solver: the colouring's overflow.
     std::span<const int> overflow() const { return overflow_; }

@@ -160,8 +160,8 @@ bool SteppedWorld::advance(double dt, double end) {
     resolveImpacts();
     if (joints) resolveRopeJerks();
     clock.lap(profile_.impacts);
-    // The contacts in colours of independent contacts, solved four at a time (prepared as they
-    // are packed); the few left over (the overflow) one by one after them.
+    // The contacts in colours of independent contacts, prepared and solved four at a time; the
+    // few left over (the overflow) one by one after them.
     colourContacts(contacts_, moving_, colours_, colourUsed_);
     if (wideOn_) {
         wide_.load(contacts_, colours_, solver_, moving_, models_.rotation, settings_.warmStart);
