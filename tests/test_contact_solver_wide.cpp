@@ -125,6 +125,19 @@ TEST_CASE("contact colouring: no two contacts of a colour share a moving body, a
         }
     }
     CHECK(shared > 0);  // static bodies are shared within a colour, as they may be
+    // Within a colour, the two-point contacts first, each run in contact order; the overflow
+    // wholly in contact order (its contacts may share bodies, so its order is the solve's).
+    for (int k = 0; k <= ContactColours::kColours; ++k) {
+        const auto first = colours.order.begin() + colours.start[k], last = colours.order.begin() + colours.start[k + 1];
+        const auto ones = std::find_if(first, last, [&](int i) { return p.contacts[i].pointCount == 1; });
+        if (k < ContactColours::kColours) {
+            CHECK(std::all_of(ones, last, [&](int i) { return p.contacts[i].pointCount == 1; }));
+            CHECK(std::is_sorted(first, ones));
+            CHECK(std::is_sorted(ones, last));
+        } else {
+            CHECK(std::is_sorted(first, last));
+        }
+    }
     const int overflow = colours.start[ContactColours::kColours + 1] - colours.start[ContactColours::kColours];
     CHECK(overflow > 0);  // the dense graph does overflow, so the next test covers it
     // Deterministic: the same contacts give the same colours.

@@ -13,9 +13,11 @@
 namespace impulse {
 
 struct ContactColours {
-    // Contact indices colour by colour: colour k is order[start[k] .. start[k + 1]). The last
-    // colour is the overflow: contacts that found no free colour among the first kColours,
-    // solved one after the other (they may share bodies).
+    // Contact indices colour by colour: colour k is order[start[k] .. start[k + 1]), its
+    // two-point contacts first, each run in contact order (so that the wide solver's blocks
+    // hold alike contacts: a block of one-point contacts skips the second point's rows). The
+    // last colour is the overflow: contacts that found no free colour among the first
+    // kColours, solved one after the other in contact order (they may share bodies).
     std::vector<int> order;
     std::vector<int> start;
     std::vector<int> colour;  // of each contact (kColours: the overflow)

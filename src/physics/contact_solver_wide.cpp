@@ -284,8 +284,11 @@ void warmStartBlocks(const WideBlock* blocks, size_t count, SolverBody* bodies, 
     }
 }
 
-void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving, const SolverBody* none,
-                 const ContactSolveSettings& s, bool useBias) {
+// One pass over the blocks, made twice: with the bias a constant, the relax pass's rows (mass
+// scale 1, impulse scale 0) fold to the rigid rows, x * 1 being x to the bit.
+template <bool useBias>
+void solvePass(WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving, const SolverBody* none,
+               const ContactSolveSettings& s) {
     const bool friction = s.friction && !useBias;
     for (size_t i = 0; i < count; ++i) {
         WideBlock& c = blocks[i];
@@ -311,6 +314,12 @@ void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const char
     }
 }
 
+void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving, const SolverBody* none,
+                 const ContactSolveSettings& s, bool useBias) {
+    if (useBias) solvePass<true>(blocks, count, bodies, moving, none, s);
+    else solvePass<false>(blocks, count, bodies, moving, none, s);
+}
+
 }  // namespace
 
 #pragma GCC pop_options
@@ -329,16 +338,12 @@ void WideContacts::load(const std::vector<ContactConstraint>& contacts, const Co
     blocks_.resize(count);
     size_t next = 0;
     for (int k = 0; k < coloured; ++k) {
-        // Within a colour the order is free: the two-point contacts first, so that the blocks
-        // of one-point contacts (every contact of a pile of balls) skip the second point's rows.
-        packed_.clear();
-        for (int pass = 0; pass < 2; ++pass)
-            for (int n = colours.start[k]; n < colours.start[k + 1]; ++n)
-                if ((contacts[colours.order[n]].pointCount == 2) == (pass == 0)) packed_.push_back(colours.order[n]);
-        for (size_t first = 0; first < packed_.size(); first += kLanes) {
+        // The colour's contacts, two-point ones first (colourContacts), four to a block.
+        const int begin = colours.start[k], end = colours.start[k + 1];
+        for (int first = begin; first < end; first += kLanes) {
             WideBlock& w = blocks_[next++];
             for (int l = 0; l < kLanes; ++l) {
-                const int i = first + l < packed_.size() ? packed_[first + l] : -1;
+                const int i = first + l < end ? colours.order[first + l] : -1;
                 w.contact[l] = i;
                 if (i < 0) {
                     // An empty lane: no points, no mass, a normal of length 1.

@@ -72,7 +72,6 @@ public:
 
 private:
     std::vector<WideBlock> blocks_;
-    std::vector<int> packed_;  // load's scratch: one colour's contacts in block order
     std::span<const int> overflow_;
     const std::vector<char>* moving_ = nullptr;
 };
