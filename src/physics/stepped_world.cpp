@@ -843,15 +843,25 @@ void SteppedWorld::resolveRopeJerks() {
 }
 
 namespace {
-// cos q and sin q of a body's turn since the step's start. A resting body turns by micro-radians
-// in a step; for |q| < 1e-3 the series to q^6 and q^5 is within round-off (the first terms left
-// out, q^8 / 8! and q^7 / 7!, are below 1e-22 of the result), where libm's cos and sin took a
-// sixth of a step of the pyramid of boxes (profiled).
+// cos q and sin q of a body's turn since the step's start, where libm's cos and sin took a sixth
+// of a step of the pyramid of boxes and 4% of the pour's (profiled). A resting body turns by
+// micro-radians in a step: for |q| < 1e-3 the series to q^6 and q^5 is within round-off (the
+// first terms left out, q^8 / 8! and q^7 / 7!, are below 1e-22 of the result). A rolling ball
+// turns by up to a tenth of a radian: for |q| < 0.25 the series to q^16 and q^17 (terms left
+// out below 1e-26) is within 1 ulp of the true values, as libm is (2 million draws against
+// long double: cos 0.55 ulp, sin 1.0 ulp; libm 0.52). Beyond, libm.
 void turnOf(double q, double& c, double& s) {
+    const double q2 = q * q;
     if (std::abs(q) < 1e-3) {
-        const double q2 = q * q;
         c = 1 - q2 * (0.5 - q2 * (1.0 / 24 - q2 * (1.0 / 720)));
         s = q * (1 - q2 * (1.0 / 6 - q2 * (1.0 / 120)));
+        return;
+    }
+    if (std::abs(q) < 0.25) {
+        c = 1 - q2 * (1.0 / 2 - q2 * (1.0 / 24 - q2 * (1.0 / 720 - q2 * (1.0 / 40320 - q2 * (1.0 / 3628800 -
+            q2 * (1.0 / 479001600 - q2 * (1.0 / 87178291200 - q2 * (1.0 / 20922789888000))))))));
+        s = q * (1 - q2 * (1.0 / 6 - q2 * (1.0 / 120 - q2 * (1.0 / 5040 - q2 * (1.0 / 362880 - q2 * (1.0 / 39916800 -
+            q2 * (1.0 / 6227020800 - q2 * (1.0 / 1307674368000 - q2 * (1.0 / 355687428096000)))))))));
         return;
     }
     c = std::cos(q);
