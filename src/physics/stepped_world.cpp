@@ -452,20 +452,23 @@ void SteppedWorld::updateContacts() {
         // touching within conservative advancement's tolerance.
         const bool closedForm = isCircle(bodies_[a].shape) && isCircle(bodies_[b].shape) && gravityOn(a) == gravityOn(b);
         const double band = closedForm ? 0.0 : toiTolerance();
-        const double touching = hadContact(a, b) ? slop_ : band;
+        // The last step's contact of the pair, looked up once: it sets the touching band, rules
+        // out an impact at t = 0 and warm-starts the new contact.
+        const ContactConstraint* const previous = previousContact(a, b);
+        const double touching = previous ? slop_ : band;
         const Vec2 x = m.points[0].point;
         const double approach = (bodies_[a].pointVelocity(x) - bodies_[b].pointVelocity(x)).dot(m.normal);
         const bool settling = m.separation <= 4 * slop_ && approach < threshold_ && (approach > 0 || threshold_ > 0);
         if (settings_.continuous == Continuous::TimeOfImpact && !settling) {
             // A new pair that starts the step touching and closing met right at the end of the
             // last step: an impact at t = 0.
-            const bool atStart = !hadContact(a, b) && m.separation <= band && m.separation >= -toiTolerance() && approach > 0;
+            const bool atStart = !previous && m.separation <= band && m.separation >= -toiTolerance() && approach > 0;
             if (atStart || m.separation > touching) {
-                approaching.push_back({pair, m, margin, atStart});
+                approaching.push_back({pair, m, margin, atStart, previous});
                 continue;
             }
         }
-        if ((pairHasContact_[pair] = addContact(a, b, m, margin))) {
+        if ((pairHasContact_[pair] = addContact(a, b, m, margin, previous))) {
             inContact[a] |= !bodies_[a].isStatic;
             inContact[b] |= !bodies_[b].isStatic;
         }
@@ -480,7 +483,7 @@ void SteppedWorld::updateContacts() {
     for (const Approach& p : approaching) {
         const auto [a, b] = pairs_[p.pair];
         if (constrained(a) || constrained(b)) {
-            pairHasContact_[p.pair] = addContact(a, b, p.m, p.margin);
+            pairHasContact_[p.pair] = addContact(a, b, p.m, p.margin, p.previous);
             continue;
         }
         if (p.atStart) {
@@ -506,8 +509,10 @@ Manifold SteppedWorld::collidePair(int a, int b, double tolerance) const {
     return collide(bodies_[a], bodies_[b], tolerance);
 }
 
-bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {
-    ContactConstraint c;
+bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous) {
+    // Built in place at the back (a constraint is about 400 bytes, which push_back copied once
+    // more) and taken back off when none of the manifold's points is near enough.
+    ContactConstraint& c = contacts_.emplace_back();
     c.a = a;
     c.b = b;
     c.normal = m.normal;
@@ -522,12 +527,14 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {
         cp.baseSeparation = m.points[i].separation;
         cp.localAnchorA = turn_[a].applyInverse(cp.rA);  // rotate(rA, -angle), same bits
     }
-    if (c.pointCount == 0) return false;
+    if (c.pointCount == 0) {
+        contacts_.pop_back();
+        return false;
+    }
     // Against a static body the spring is twice as stiff (Box2D v3's static softness): there is
     // only one body's mass in it, so the same frequency would be half as firm.
     c.softness = (bodies_[a].isStatic || bodies_[b].isStatic) ? staticSoftness_ : softness_;
-    carryImpulses(c);
-    contacts_.push_back(c);
+    carryImpulses(c, previous);
     return true;
 }
 
@@ -864,8 +871,6 @@ const ContactConstraint* SteppedWorld::previousContact(int a, int b) const {
     return nullptr;
 }
 
-bool SteppedWorld::hadContact(int a, int b) const { return previousContact(a, b) != nullptr; }
-
 bool SteppedWorld::hasContactNow(int a, int b) const {
     const auto key = std::make_pair(a, b);
     const auto it = std::lower_bound(contacts_.begin(), contacts_.end(), key, [](const ContactConstraint& c, const auto& k) {
@@ -875,11 +880,10 @@ bool SteppedWorld::hasContactNow(int a, int b) const {
 }
 
 // Warm start: a point that persists from the last step (same pair, anchor on body A within a
-// small distance) starts from the impulse it ended with.
-void SteppedWorld::carryImpulses(ContactConstraint& fresh) {
-    if (!settings_.warmStart) return;
-    const ContactConstraint* old = previousContact(fresh.a, fresh.b);
-    if (!old) return;
+// small distance) starts from the impulse it ended with. `old` is the pair's last contact
+// (previousContact), or null.
+void SteppedWorld::carryImpulses(ContactConstraint& fresh, const ContactConstraint* old) {
+    if (!settings_.warmStart || !old) return;
     if (old->normal.dot(fresh.normal) < 0.95) return;  // the contact turned: start afresh
     const double near = 0.1 * std::min(radius_[fresh.a], radius_[fresh.b]) + 2 * slop_;
     bool used[2] = {false, false};  // each old point warm-starts one new point at most

@@ -115,7 +115,9 @@ private:
     // Separations below this count as touching for the time of impact (resting bodies sit at
     // or below 0, inside the slop).
     double toiTolerance() const { return 1e-3 * slop_; }
-    bool addContact(int a, int b, const Manifold& m, double margin);
+    // Adds the pair's contact unless none of m's points is within `margin`; `previous` is the
+    // pair's contact of the last step (previousContact), or null.
+    bool addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous);
     Manifold collidePair(int a, int b, double tolerance) const;
     void resolveImpacts();
     Body virtualStart(int i) const;
@@ -125,8 +127,7 @@ private:
         double t;  // s after the start of the step
         int a, b;
     };
-    void carryImpulses(ContactConstraint& fresh);
-    bool hadContact(int a, int b) const;  // the pair had a contact constraint in the last step
+    void carryImpulses(ContactConstraint& fresh, const ContactConstraint* old);
     bool hasContactNow(int a, int b) const;  // the pair has one in this step
     const ContactConstraint* previousContact(int a, int b) const;
     mutable size_t cursor_ = 0;          // previousContact's place in previous_
@@ -156,6 +157,7 @@ private:
         Manifold m;
         double margin;
         bool atStart;  // touching already, met right at the end of the last step
+        const ContactConstraint* previous;  // the pair's contact in the last step (in previous_), or null
     };
     std::vector<Approach> approaching_;
     std::vector<ContactConstraint> contacts_, previous_;
