@@ -303,11 +303,12 @@ void SteppedWorld::recordJointedImpacts() {
     }
 }
 
-// How far any point of body i can move in one step: |v| h + |w| rho h + |g| h^2 / 2.
+// How far any point of body i can move in one step: |v| h + |w| rho h + |g| h^2 / 2, from the
+// per-step terms of findCandidatePairs (spin_, fall_).
 double SteppedWorld::reachOverStep(int i) const {
     const Body& b = bodies_[i];
     if (b.isStatic) return 0;
-    return (b.velocity.norm() + std::abs(b.angularVelocity) * radius_[i]) * dt_ + 0.5 * gravity_.norm() * dt_ * dt_;
+    return (b.velocity.norm() + spin_[i]) * dt_ + fall_;
 }
 
 namespace {
@@ -320,11 +321,15 @@ double closingBound(const Vec2& va, double wa, double rhoA, const Vec2& ga, cons
 }
 }  // namespace
 
-double SteppedWorld::closingOverStep(int a, int b, double dt) const {
+// closingBound at the step's start, from the per-body terms of findCandidatePairs, to the bit:
+// spin_ holds each |w| rho and fall_ |g| dt^2 / 2 as closingBound computes them; ga - gb is
+// exactly 0 between two moving bodies (and two static ones), whose term 0.5 * 0 * dt * dt = +0
+// leaves the sum as it is, and +-g between a moving and a static one, whose norm is |g|'s.
+double SteppedWorld::closingOverStep(int a, int b) const {
     const Body& A = bodies_[a];
     const Body& B = bodies_[b];
-    return closingBound(A.velocity, A.angularVelocity, radius_[a], gravityOn(a), B.velocity, B.angularVelocity,
-                        radius_[b], gravityOn(b), dt);
+    const double closing = ((A.velocity - B.velocity).norm() + spin_[a] + spin_[b]) * dt_;
+    return A.isStatic != B.isStatic ? closing + fall_ : closing;
 }
 
 // Relative speeds below this are round-off (m/s): 1e-9 of the pair's own speeds at the instant,
@@ -361,9 +366,14 @@ std::optional<double> SteppedWorld::meetingTime(const Body& A, int a, const Body
 void SteppedWorld::findCandidatePairs() {
     const double margin = settings_.continuous == Continuous::Off ? slop_ : 4 * slop_;
     turn_.assign(bodies_.size(), Rotation(0.0));
+    // The terms of each body's reach that pairs share (reachOverStep, closingOverStep), once per
+    // step: the fall under gravity, and each body's |w| rho.
+    fall_ = 0.5 * gravity_.norm() * dt_ * dt_;
+    spin_.resize(bodies_.size());
     for (size_t i = 0; i < bodies_.size(); ++i) {
         const Body& b = bodies_[i];
         turn_[i] = Rotation(b.angle);
+        spin_[i] = std::abs(b.angularVelocity) * radius_[i];
         // The shape's own box (a long wall is not a square the size of its length), grown.
         Vec2 half;
         if (const Box* box = std::get_if<Box>(&b.shape)) {
@@ -438,7 +448,7 @@ void SteppedWorld::updateContacts() {
         const auto [a, b] = pairs_[pair];
         // Speculative margin: the most the pair can close in one step.
         const double margin =
-            settings_.continuous == Continuous::Off ? 0.0 : closingOverStep(a, b, dt_) + 4 * slop_;
+            settings_.continuous == Continuous::Off ? 0.0 : closingOverStep(a, b) + 4 * slop_;
         const Manifold m = collidePair(a, b, std::max(margin, slop_));
         if (m.separation > margin) continue;
         stats_.maxPenetration = std::max(stats_.maxPenetration, -m.separation);
@@ -516,9 +526,12 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, co
     c.a = a;
     c.b = b;
     c.normal = m.normal;
-    c.friction = pairFriction(world_, a, b);
+    // Without pair rules or bodies' own e (the benchmark's scenes) every pair has the scene's mu
+    // and e, which is what pairFriction and pairRestitution return then: no search per pair.
+    const bool uniform = world_.pairs.empty() && world_.bodyRestitution.empty();
+    c.friction = uniform ? world_.friction : pairFriction(world_, a, b);
     // A pair that sticks meets perfectly plastically (then a weld holds it: findSoftSticks).
-    c.restitution = sticksOnImpact(a, b) ? 0.0 : pairRestitution(world_, a, b);
+    c.restitution = uniform ? world_.restitution : sticksOnImpact(a, b) ? 0.0 : pairRestitution(world_, a, b);
     for (int i = 0; i < m.pointCount; ++i) {
         if (m.points[i].separation > margin) continue;
         ContactPointConstraint& cp = c.points[c.pointCount++];

@@ -108,7 +108,7 @@ private:
 
     Vec2 gravityOn(int i) const { return bodies_[i].isStatic ? Vec2::Zero() : gravity_; }
     double reachOverStep(int i) const;
-    double closingOverStep(int a, int b, double dt) const;
+    double closingOverStep(int a, int b) const;  // closingBound over the step, at its start
     double approachTolerance(const Body& A, int a, const Body& B, int b) const;
     std::optional<double> meetingTime(const Body& A, int a, const Body& B, int b, double horizon,
                                       const ToiSettings& toi) const;
@@ -141,6 +141,8 @@ private:
     double sceneSize_ = 1;  // m (world.hpp's sceneSize): sets the speed below which approach is round-off
     double time_ = 0;
     std::vector<double> radius_;             // bounding radius of each body
+    std::vector<double> spin_;               // each body's |w| rho at the step's start (findCandidatePairs)
+    double fall_ = 0;                        // |g| dt^2 / 2 for the step (findCandidatePairs)
     std::vector<bool> isStatic_;
     std::vector<Aabb> boxes_;
     std::vector<Rotation> turn_;             // each body's angle at the step's start, as cos and sin
