@@ -46,12 +46,12 @@ int clipSegment(std::array<ClipVertex, 2>& out, const std::array<ClipVertex, 2>&
     return count;
 }
 
-// How well the outward normal n of a body at c points at the other body at cOther.
-double alignment(const Vec2& n, const Vec2& c, const Vec2& cOther) {
-    const Vec2 d = cOther - c;
-    const double len = d.norm();
-    return len > 0 ? n.dot(d) / len : 0.0;
-}
+// How well the outward normal n of a body points at the other body, d away (centre to centre),
+// len = |d|: the two bodies' alignments share len (|-d| is |d| to the bit), one sqrt for both.
+double alignment(const Vec2& n, const Vec2& d, double len) { return len > 0 ? n.dot(d) / len : 0.0; }
+
+// The edge after k of a polygon of `count` edges (no integer division: it took two per pair).
+int nextEdge(int k, int count) { return k + 1 == count ? 0 : k + 1; }
 
 }  // namespace
 
@@ -92,8 +92,10 @@ Manifold collidePolygons(const WorldPolygon& ga, const WorldPolygon& gb, double 
     if (sb.separation > sa.separation + tolerance) refIsB = true;
     else if (sa.separation > sb.separation + tolerance) refIsB = false;
     else {
-        const double alignA = alignment(ga.normal[sa.edge], ga.centre, gb.centre);
-        const double alignB = alignment(gb.normal[sb.edge], gb.centre, ga.centre);
+        const Vec2 d = gb.centre - ga.centre;
+        const double len = d.norm();
+        const double alignA = alignment(ga.normal[sa.edge], d, len);
+        const double alignB = alignment(gb.normal[sb.edge], Vec2(-d), len);
         if (std::abs(alignA - alignB) > 1e-12) refIsB = alignB > alignA;
         else refIsB = std::abs(gb.normal[sb.edge].x()) > std::abs(ga.normal[sa.edge].x()) + 1e-12;
     }
@@ -111,10 +113,10 @@ Manifold collidePolygons(const WorldPolygon& ga, const WorldPolygon& gb, double 
         if (d < minDot - 1e-12) minDot = d, incEdge = k;
     }
     std::array<ClipVertex, 2> incident = {ClipVertex{inc.vertex[incEdge], true},
-                                          ClipVertex{inc.vertex[(incEdge + 1) % inc.count], true}};
+                                          ClipVertex{inc.vertex[nextEdge(incEdge, inc.count)], true}};
 
     // Clip the incident edge to the side planes of the reference face.
-    const Vec2 v1 = ref.vertex[refEdge], v2 = ref.vertex[(refEdge + 1) % ref.count];
+    const Vec2 v1 = ref.vertex[refEdge], v2 = ref.vertex[nextEdge(refEdge, ref.count)];
     const Vec2 t = (v2 - v1).normalized();
     std::array<ClipVertex, 2> c1{}, c2{};
     Manifold m;
