@@ -520,9 +520,10 @@ Manifold SteppedWorld::collidePair(int a, int b, double tolerance) const {
 }
 
 bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous) {
-    // Built in place at the back (a constraint is about 400 bytes, which push_back copied once
-    // more) and taken back off when none of the manifold's points is near enough.
-    ContactConstraint& c = contacts_.emplace_back();
+    // Built on the stack and copied in: built in place (emplace_back, popped when no point is
+    // near) the constraint's 448 bytes are zeroed with rep stos straight into memory that is no
+    // longer in L1, measured slower than this copy (pour-1000's narrow phase 157 -> 167 us).
+    ContactConstraint c;
     c.a = a;
     c.b = b;
     c.normal = m.normal;
@@ -540,14 +541,12 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, co
         cp.baseSeparation = m.points[i].separation;
         cp.localAnchorA = turn_[a].applyInverse(cp.rA);  // rotate(rA, -angle), same bits
     }
-    if (c.pointCount == 0) {
-        contacts_.pop_back();
-        return false;
-    }
+    if (c.pointCount == 0) return false;
     // Against a static body the spring is twice as stiff (Box2D v3's static softness): there is
     // only one body's mass in it, so the same frequency would be half as firm.
     c.softness = (bodies_[a].isStatic || bodies_[b].isStatic) ? staticSoftness_ : softness_;
     carryImpulses(c, previous);
+    contacts_.push_back(c);
     return true;
 }
 
