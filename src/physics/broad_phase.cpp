@@ -56,33 +56,48 @@ void BroadPhase::findPairs(const std::vector<Aabb>& boxes, const std::vector<boo
             for (std::int64_t y = y0; y <= y1; ++y) entries_.push_back({x, y, i});
     }
     sortEntries();
+    // Each large body's place in large_ (-1: not large), for their pairs below.
+    largeRank_.assign(n, -1);
+    for (size_t k = 0; k < large_.size(); ++k) largeRank_[large_[k]] = int(k);
     // Pairs within each cell. A pair sharing several cells is reported only in the cell that
     // holds the corner (max of the two lower x, max of the two lower y) of their overlap.
     for (size_t begin = 0; begin < entries_.size();) {
         size_t end = begin + 1;
         while (end < entries_.size() && entries_[end].x == entries_[begin].x && entries_[end].y == entries_[begin].y)
             ++end;
-        for (size_t a = begin; a < end; ++a)
-            for (size_t b = a + 1; b < end; ++b) {
-                const int i = entries_[a].body, j = entries_[b].body;
-                if ((isStatic[i] && isStatic[j]) || !boxes[i].overlaps(boxes[j])) continue;
+        // The cell's bodies side by side (box, first cell, static flag), and each pair's tests
+        // combined without branches: the branch per test, taken at random, cost more than the
+        // tests (profiled on the pour).
+        members_.clear();
+        for (size_t a = begin; a < end; ++a) {
+            const int i = entries_[a].body;
+            members_.push_back({boxes[i], firstCell_[i].first, firstCell_[i].second, i, bool(isStatic[i])});
+        }
+        const std::int64_t cx = entries_[begin].x, cy = entries_[begin].y;
+        for (size_t a = 0; a < members_.size(); ++a)
+            for (size_t b = a + 1; b < members_.size(); ++b) {
+                const Member &p = members_[a], &q = members_[b];
                 // The cell of the overlap's lower corner: cellOf is monotonic, so it is the larger
                 // of the two bodies' first cells along each axis.
-                if (std::max(firstCell_[i].first, firstCell_[j].first) != entries_[begin].x ||
-                    std::max(firstCell_[i].second, firstCell_[j].second) != entries_[begin].y)
-                    continue;
-                pairs.emplace_back(std::min(i, j), std::max(i, j));
+                const bool keep = !(p.isStatic & q.isStatic) & (p.box.lo.x() <= q.box.hi.x()) &
+                                  (q.box.lo.x() <= p.box.hi.x()) & (p.box.lo.y() <= q.box.hi.y()) &
+                                  (q.box.lo.y() <= p.box.hi.y()) & (std::max(p.cellX, q.cellX) == cx) &
+                                  (std::max(p.cellY, q.cellY) == cy);
+                if (keep) pairs.emplace_back(std::min(p.body, q.body), std::max(p.body, q.body));
             }
         begin = end;
     }
     for (size_t k = 0; k < large_.size(); ++k) {
         const int L = large_[k];
+        const Aabb& box = boxes[L];
+        const bool still = isStatic[L];
         for (int i = 0; i < n; ++i) {
-            if (i == L) continue;
-            // Two large bodies: once, from the one listed first among the large.
-            const auto other = std::find(large_.begin(), large_.end(), i);
-            if (other != large_.end() && other - large_.begin() < long(k)) continue;
-            consider(L, i);
+            // Two large bodies: once, from the one listed first among the large. The tests
+            // combined without branches, as within a cell.
+            const bool keep = (i != L) & !(largeRank_[i] >= 0 && largeRank_[i] < int(k)) & !(still & bool(isStatic[i])) &
+                              (box.lo.x() <= boxes[i].hi.x()) & (boxes[i].lo.x() <= box.hi.x()) &
+                              (box.lo.y() <= boxes[i].hi.y()) & (boxes[i].lo.y() <= box.hi.y());
+            if (keep) pairs.emplace_back(std::min(L, i), std::max(L, i));
         }
     }
     sortPairs(pairs);

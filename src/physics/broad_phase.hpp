@@ -53,6 +53,14 @@ private:
     std::vector<size_t> cellStart_, pairStart_;
     std::vector<std::pair<int, int>> sortedPairs_;
     std::vector<int> large_;
+    std::vector<int> largeRank_;  // per body: its index in large_, or -1
+    struct Member {  // a body listed in the cell whose pairs are being taken (findPairs)
+        Aabb box;
+        std::int64_t cellX, cellY;  // its first cell
+        int body;
+        bool isStatic;
+    };
+    std::vector<Member> members_;
     std::vector<std::pair<std::int64_t, std::int64_t>> firstCell_;  // per body: the cell of its lower corner
 };
 
