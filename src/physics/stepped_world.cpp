@@ -522,7 +522,7 @@ Manifold SteppedWorld::collidePair(int a, int b, double tolerance) const {
 bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous) {
     // Built on the stack and copied in: built in place (emplace_back, popped when no point is
     // near) the constraint's 448 bytes are zeroed with rep stos straight into memory that is no
-    // longer in L1, measured slower than this copy (pour-1000's narrow phase 157 -> 167 us).
+    // longer in L1, measured slower than this copy (pour-1000's narrow phase 167 us against 157).
     ContactConstraint c;
     c.a = a;
     c.b = b;
