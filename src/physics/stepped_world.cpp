@@ -331,11 +331,12 @@ void SteppedWorld::recordJointedImpacts() {
     }
 }
 
-// How far any point of body i can move in one step: |v| h + |w| rho h + |g| h^2 / 2.
+// How far any point of body i can move in one step: |v| h + |w| rho h + |g| h^2 / 2, from the
+// per-step terms of findCandidatePairs (spin_, fall_).
 double SteppedWorld::reachOverStep(int i) const {
     const Body& b = bodies_[i];
     if (b.isStatic) return 0;
-    return (b.velocity.norm() + std::abs(b.angularVelocity) * radius_[i]) * dt_ + 0.5 * gravity_.norm() * dt_ * dt_;
+    return (b.velocity.norm() + spin_[i]) * dt_ + fall_;
 }
 
 namespace {
@@ -348,11 +349,15 @@ double closingBound(const Vec2& va, double wa, double rhoA, const Vec2& ga, cons
 }
 }  // namespace
 
-double SteppedWorld::closingOverStep(int a, int b, double dt) const {
+// closingBound at the step's start, from the per-body terms of findCandidatePairs, to the bit:
+// spin_ holds each |w| rho and fall_ |g| dt^2 / 2 as closingBound computes them; ga - gb is
+// exactly 0 between two moving bodies (and two static ones), whose term 0.5 * 0 * dt * dt = +0
+// leaves the sum as it is, and +-g between a moving and a static one, whose norm is |g|'s.
+double SteppedWorld::closingOverStep(int a, int b) const {
     const Body& A = bodies_[a];
     const Body& B = bodies_[b];
-    return closingBound(A.velocity, A.angularVelocity, radius_[a], gravityOn(a), B.velocity, B.angularVelocity,
-                        radius_[b], gravityOn(b), dt);
+    const double closing = ((A.velocity - B.velocity).norm() + spin_[a] + spin_[b]) * dt_;
+    return A.isStatic != B.isStatic ? closing + fall_ : closing;
 }
 
 // Relative speeds below this are round-off (m/s): 1e-9 of the pair's own speeds at the instant,
@@ -389,9 +394,14 @@ std::optional<double> SteppedWorld::meetingTime(const Body& A, int a, const Body
 void SteppedWorld::findCandidatePairs() {
     const double margin = settings_.continuous == Continuous::Off ? slop_ : 4 * slop_;
     turn_.assign(bodies_.size(), Rotation(0.0));
+    // The terms of each body's reach that pairs share (reachOverStep, closingOverStep), once per
+    // step: the fall under gravity, and each body's |w| rho.
+    fall_ = 0.5 * gravity_.norm() * dt_ * dt_;
+    spin_.resize(bodies_.size());
     for (size_t i = 0; i < bodies_.size(); ++i) {
         const Body& b = bodies_[i];
         turn_[i] = Rotation(b.angle);
+        spin_[i] = std::abs(b.angularVelocity) * radius_[i];
         // The shape's own box (a long wall is not a square the size of its length), grown.
         Vec2 half;
         if (const Box* box = std::get_if<Box>(&b.shape)) {
@@ -466,7 +476,7 @@ void SteppedWorld::updateContacts() {
         const auto [a, b] = pairs_[pair];
         // Speculative margin: the most the pair can close in one step.
         const double margin =
-            settings_.continuous == Continuous::Off ? 0.0 : closingOverStep(a, b, dt_) + 4 * slop_;
+            settings_.continuous == Continuous::Off ? 0.0 : closingOverStep(a, b) + 4 * slop_;
         const Manifold m = collidePair(a, b, std::max(margin, slop_));
         if (m.separation > margin) continue;
         stats_.maxPenetration = std::max(stats_.maxPenetration, -m.separation);
@@ -480,20 +490,23 @@ void SteppedWorld::updateContacts() {
         // touching within conservative advancement's tolerance.
         const bool closedForm = isCircle(bodies_[a].shape) && isCircle(bodies_[b].shape) && gravityOn(a) == gravityOn(b);
         const double band = closedForm ? 0.0 : toiTolerance();
-        const double touching = hadContact(a, b) ? slop_ : band;
+        // The last step's contact of the pair, looked up once: it sets the touching band, rules
+        // out an impact at t = 0 and warm-starts the new contact.
+        const ContactConstraint* const previous = previousContact(a, b);
+        const double touching = previous ? slop_ : band;
         const Vec2 x = m.points[0].point;
         const double approach = (bodies_[a].pointVelocity(x) - bodies_[b].pointVelocity(x)).dot(m.normal);
         const bool settling = m.separation <= 4 * slop_ && approach < threshold_ && (approach > 0 || threshold_ > 0);
         if (settings_.continuous == Continuous::TimeOfImpact && !settling) {
             // A new pair that starts the step touching and closing met right at the end of the
             // last step: an impact at t = 0.
-            const bool atStart = !hadContact(a, b) && m.separation <= band && m.separation >= -toiTolerance() && approach > 0;
+            const bool atStart = !previous && m.separation <= band && m.separation >= -toiTolerance() && approach > 0;
             if (atStart || m.separation > touching) {
-                approaching.push_back({pair, m, margin, atStart});
+                approaching.push_back({pair, m, margin, atStart, previous});
                 continue;
             }
         }
-        if ((pairHasContact_[pair] = addContact(a, b, m, margin))) {
+        if ((pairHasContact_[pair] = addContact(a, b, m, margin, previous))) {
             inContact[a] |= !bodies_[a].isStatic;
             inContact[b] |= !bodies_[b].isStatic;
         }
@@ -508,7 +521,7 @@ void SteppedWorld::updateContacts() {
     for (const Approach& p : approaching) {
         const auto [a, b] = pairs_[p.pair];
         if (constrained(a) || constrained(b)) {
-            pairHasContact_[p.pair] = addContact(a, b, p.m, p.margin);
+            pairHasContact_[p.pair] = addContact(a, b, p.m, p.margin, p.previous);
             continue;
         }
         if (p.atStart) {
@@ -534,14 +547,20 @@ Manifold SteppedWorld::collidePair(int a, int b, double tolerance) const {
     return collide(bodies_[a], bodies_[b], tolerance);
 }
 
-bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {
+bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous) {
+    // Built on the stack and copied in: built in place (emplace_back, popped when no point is
+    // near) the constraint's 448 bytes are zeroed with rep stos straight into memory that is no
+    // longer in L1, measured slower than this copy (pour-1000's narrow phase 167 us against 157).
     ContactConstraint c;
     c.a = a;
     c.b = b;
     c.normal = m.normal;
-    c.friction = pairFriction(world_, a, b);
+    // Without pair rules or bodies' own e (the benchmark's scenes) every pair has the scene's mu
+    // and e, which is what pairFriction and pairRestitution return then: no search per pair.
+    const bool uniform = world_.pairs.empty() && world_.bodyRestitution.empty();
+    c.friction = uniform ? world_.friction : pairFriction(world_, a, b);
     // A pair that sticks meets perfectly plastically (then a weld holds it: findSoftSticks).
-    c.restitution = sticksOnImpact(a, b) ? 0.0 : pairRestitution(world_, a, b);
+    c.restitution = uniform ? world_.restitution : sticksOnImpact(a, b) ? 0.0 : pairRestitution(world_, a, b);
     for (int i = 0; i < m.pointCount; ++i) {
         if (m.points[i].separation > margin) continue;
         ContactPointConstraint& cp = c.points[c.pointCount++];
@@ -554,7 +573,7 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin) {
     // Against a static body the spring is twice as stiff (Box2D v3's static softness): there is
     // only one body's mass in it, so the same frequency would be half as firm.
     c.softness = (bodies_[a].isStatic || bodies_[b].isStatic) ? staticSoftness_ : softness_;
-    carryImpulses(c);
+    carryImpulses(c, previous);
     contacts_.push_back(c);
     return true;
 }
@@ -902,8 +921,6 @@ const ContactConstraint* SteppedWorld::previousContact(int a, int b) const {
     return nullptr;
 }
 
-bool SteppedWorld::hadContact(int a, int b) const { return previousContact(a, b) != nullptr; }
-
 bool SteppedWorld::hasContactNow(int a, int b) const {
     const auto key = std::make_pair(a, b);
     const auto it = std::lower_bound(contacts_.begin(), contacts_.end(), key, [](const ContactConstraint& c, const auto& k) {
@@ -913,11 +930,10 @@ bool SteppedWorld::hasContactNow(int a, int b) const {
 }
 
 // Warm start: a point that persists from the last step (same pair, anchor on body A within a
-// small distance) starts from the impulse it ended with.
-void SteppedWorld::carryImpulses(ContactConstraint& fresh) {
-    if (!settings_.warmStart) return;
-    const ContactConstraint* old = previousContact(fresh.a, fresh.b);
-    if (!old) return;
+// small distance) starts from the impulse it ended with. `old` is the pair's last contact
+// (previousContact), or null.
+void SteppedWorld::carryImpulses(ContactConstraint& fresh, const ContactConstraint* old) {
+    if (!settings_.warmStart || !old) return;
     if (old->normal.dot(fresh.normal) < 0.95) return;  // the contact turned: start afresh
     const double near = 0.1 * std::min(radius_[fresh.a], radius_[fresh.b]) + 2 * slop_;
     bool used[2] = {false, false};  // each old point warm-starts one new point at most

@@ -110,14 +110,16 @@ private:
 
     Vec2 gravityOn(int i) const { return bodies_[i].isStatic ? Vec2::Zero() : gravity_; }
     double reachOverStep(int i) const;
-    double closingOverStep(int a, int b, double dt) const;
+    double closingOverStep(int a, int b) const;  // closingBound over the step, at its start
     double approachTolerance(const Body& A, int a, const Body& B, int b) const;
     std::optional<double> meetingTime(const Body& A, int a, const Body& B, int b, double horizon,
                                       const ToiSettings& toi) const;
     // Separations below this count as touching for the time of impact (resting bodies sit at
     // or below 0, inside the slop).
     double toiTolerance() const { return 1e-3 * slop_; }
-    bool addContact(int a, int b, const Manifold& m, double margin);
+    // Adds the pair's contact unless none of m's points is within `margin`; `previous` is the
+    // pair's contact of the last step (previousContact), or null.
+    bool addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous);
     Manifold collidePair(int a, int b, double tolerance) const;
     void resolveImpacts();
     void warmStartAllContacts();
@@ -129,8 +131,7 @@ private:
         double t;  // s after the start of the step
         int a, b;
     };
-    void carryImpulses(ContactConstraint& fresh);
-    bool hadContact(int a, int b) const;  // the pair had a contact constraint in the last step
+    void carryImpulses(ContactConstraint& fresh, const ContactConstraint* old);
     bool hasContactNow(int a, int b) const;  // the pair has one in this step
     const ContactConstraint* previousContact(int a, int b) const;
     mutable size_t cursor_ = 0;          // previousContact's place in previous_
@@ -144,6 +145,8 @@ private:
     double sceneSize_ = 1;  // m (world.hpp's sceneSize): sets the speed below which approach is round-off
     double time_ = 0;
     std::vector<double> radius_;             // bounding radius of each body
+    std::vector<double> spin_;               // each body's |w| rho at the step's start (findCandidatePairs)
+    double fall_ = 0;                        // |g| dt^2 / 2 for the step (findCandidatePairs)
     std::vector<bool> isStatic_;
     std::vector<Aabb> boxes_;
     std::vector<Rotation> turn_;             // each body's angle at the step's start, as cos and sin
@@ -160,6 +163,7 @@ private:
         Manifold m;
         double margin;
         bool atStart;  // touching already, met right at the end of the last step
+        const ContactConstraint* previous;  // the pair's contact in the last step (in previous_), or null
     };
     std::vector<Approach> approaching_;
     std::vector<ContactConstraint> contacts_, previous_;
