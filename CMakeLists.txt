@@ -55,6 +55,7 @@ add_library(impulse_physics STATIC
   src/physics/broad_phase.cpp
   src/physics/contact_solver.cpp
   src/physics/contact_colouring.cpp
+  src/physics/contact_recycling.cpp
   src/physics/contact_solver_wide.cpp
   src/physics/stepped_world.cpp
   src/physics/soft_joint.cpp

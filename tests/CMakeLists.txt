@@ -24,6 +24,7 @@ add_executable(physics_tests
   test_random_scenes.cpp
   test_stepped.cpp
   test_contact_solver_wide.cpp
+  test_contact_recycling.cpp
   test_joints_exact.cpp
   test_stepped_joints.cpp
   test_hinged_chain.cpp

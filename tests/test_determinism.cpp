@@ -36,7 +36,7 @@ const std::map<std::string, std::string> kStoredHashes = {
     {"7.1-oblique-balls.toml", "24962e054a058910"},
     {"7.2-spinning-boxes.toml", "a7066046a7778ab6"},
     {"ball-dropped-on-floor.toml", "c928d7453be6a459"},
-    {"ball-hits-a-stack.toml", "3a376ce046fd77bd"},
+    {"ball-hits-a-stack.toml", "c7d64866aeb8afd0"},
     {"ball-on-wall.toml", "45493b2103d1bff6"},
     {"ball-rolls-into-wall.toml", "677ee1a572e05f44"},
     {"ball-strikes-hinged-rod.toml", "51fa0e45014ec35d"},

@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "contact_recycling.hpp"
 #include "vec.hpp"
 
 namespace impulse {
@@ -79,6 +80,8 @@ struct ContactConstraint {
     // solve (the two points nearly one), which then solves them one by one.
     double k11 = 0, k12 = 0, k22 = 0, invDet = 0;
     bool block = false;
+    // The full collision's manifold, kept for contact recycling (contact_recycling.hpp).
+    KeptManifold kept;
 };
 
 struct ContactSolveSettings {

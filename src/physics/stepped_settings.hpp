@@ -73,6 +73,10 @@ struct SteppedSettings {
     // colouring: no two contacts of a colour share a moving body), so both give the same bits:
     // the setting changes the speed only (tests/test_contact_solver_wide.cpp).
     bool wideContacts = true;
+    // Contact recycling (Box2D v3's): a resting pair of boxes or polygons carries on the manifold
+    // its full collision found, with the bodies, until one has moved relative to the other by
+    // this much since (m; unset: a tenth of the slop; 0: every pair collided every step).
+    std::optional<double> recycleDistance;
     // The broad phase is skipped (all pairs tested) for at most this many bodies.
     int allPairsBelow = 8;
     // Time each phase of every step into SteppedWorld::lastProfile(). A clock read between

@@ -66,6 +66,7 @@ SteppedWorld::SteppedWorld(std::vector<Body> bodies, const WorldSettings& world,
     sceneSize_ = sceneSize(bodies_);
     slop_ = settings_.linearSlop.value_or(std::isfinite(smallest) ? 0.01 * smallest : 0.005);
     threshold_ = settings_.restitutionThreshold.value_or(2 * gravity_.norm() * h_);
+    recycleLimit_ = settings_.recycleDistance.value_or(0.1 * slop_);
     boxes_.resize(bodies_.size());
     solver_.resize(bodies_.size());
     dt_ = h_;
@@ -477,7 +478,15 @@ void SteppedWorld::updateContacts() {
         // Speculative margin: the most the pair can close in one step.
         const double margin =
             settings_.continuous == Continuous::Off ? 0.0 : closingOverStep(a, b) + 4 * slop_;
-        const Manifold m = collidePair(a, b, std::max(margin, slop_));
+        // The last step's contact of the pair, looked up once: it may hold a manifold to recycle,
+        // it sets the touching band, rules out an impact at t = 0 and warm-starts the new contact.
+        const ContactConstraint* const previous = previousContact(a, b);
+        Manifold m;
+        const bool recycled = previous && recycleLimit_ > 0 &&
+                              recycleManifold(previous->kept, poseOf(a), poseOf(b), extentOf(a, b), recycleLimit_, m);
+        if (!recycled) m = collidePair(a, b, std::max(margin, slop_));
+        const KeptManifold* const kept = recycled ? &previous->kept : nullptr;
+        stats_.recycled += recycled;
         if (m.separation > margin) continue;
         stats_.maxPenetration = std::max(stats_.maxPenetration, -m.separation);
         // A contact that already existed last step stays with the soft solver while it is within
@@ -490,9 +499,6 @@ void SteppedWorld::updateContacts() {
         // touching within conservative advancement's tolerance.
         const bool closedForm = isCircle(bodies_[a].shape) && isCircle(bodies_[b].shape) && gravityOn(a) == gravityOn(b);
         const double band = closedForm ? 0.0 : toiTolerance();
-        // The last step's contact of the pair, looked up once: it sets the touching band, rules
-        // out an impact at t = 0 and warm-starts the new contact.
-        const ContactConstraint* const previous = previousContact(a, b);
         const double touching = previous ? slop_ : band;
         const Vec2 x = m.points[0].point;
         const double approach = (bodies_[a].pointVelocity(x) - bodies_[b].pointVelocity(x)).dot(m.normal);
@@ -502,11 +508,11 @@ void SteppedWorld::updateContacts() {
             // last step: an impact at t = 0.
             const bool atStart = !previous && m.separation <= band && m.separation >= -toiTolerance() && approach > 0;
             if (atStart || m.separation > touching) {
-                approaching.push_back({pair, m, margin, atStart, previous});
+                approaching.push_back({pair, m, margin, atStart, previous, kept});
                 continue;
             }
         }
-        if ((pairHasContact_[pair] = addContact(a, b, m, margin, previous))) {
+        if ((pairHasContact_[pair] = addContact(a, b, m, margin, previous, kept))) {
             inContact[a] |= !bodies_[a].isStatic;
             inContact[b] |= !bodies_[b].isStatic;
         }
@@ -521,7 +527,7 @@ void SteppedWorld::updateContacts() {
     for (const Approach& p : approaching) {
         const auto [a, b] = pairs_[p.pair];
         if (constrained(a) || constrained(b)) {
-            pairHasContact_[p.pair] = addContact(a, b, p.m, p.margin, p.previous);
+            pairHasContact_[p.pair] = addContact(a, b, p.m, p.margin, p.previous, p.kept);
             continue;
         }
         if (p.atStart) {
@@ -540,6 +546,14 @@ void SteppedWorld::updateContacts() {
     for (const ContactConstraint& c : contacts_) stats_.points += c.pointCount;
 }
 
+Pose SteppedWorld::poseOf(int i) const { return Pose{bodies_[i].position, bodies_[i].angle, turn_[i]}; }
+
+// How far a point of a pair's moving bodies can be from its centre (Box2D v3's maxExtent; a
+// static body does not turn).
+double SteppedWorld::extentOf(int a, int b) const {
+    return std::max(bodies_[a].isStatic ? 0.0 : radius_[a], bodies_[b].isStatic ? 0.0 : radius_[b]);
+}
+
 // collide() at the step's start, from the world polygons of updateContacts: the same bits.
 Manifold SteppedWorld::collidePair(int a, int b, double tolerance) const {
     if (isConvexPolygon(bodies_[a].shape) && isConvexPolygon(bodies_[b].shape))
@@ -547,7 +561,8 @@ Manifold SteppedWorld::collidePair(int a, int b, double tolerance) const {
     return collide(bodies_[a], bodies_[b], tolerance);
 }
 
-bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous) {
+bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous,
+                              const KeptManifold* kept) {
     // Built on the stack and copied in: built in place (emplace_back, popped when no point is
     // near) the constraint's 448 bytes are zeroed with rep stos straight into memory that is no
     // longer in L1, measured slower than this copy (pour-1000's narrow phase 167 us against 157).
@@ -573,6 +588,10 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, co
     // Against a static body the spring is twice as stiff (Box2D v3's static softness): there is
     // only one body's mass in it, so the same frequency would be half as firm.
     c.softness = (bodies_[a].isStatic || bodies_[b].isStatic) ? staticSoftness_ : softness_;
+    // A recycled manifold stays kept as it was found; a fresh one of two polygons is kept now.
+    if (kept) c.kept = *kept;
+    else if (recycleLimit_ > 0 && isConvexPolygon(bodies_[a].shape) && isConvexPolygon(bodies_[b].shape))
+        c.kept = keepManifold(m, poseOf(a), poseOf(b));
     carryImpulses(c, previous);
     contacts_.push_back(c);
     return true;

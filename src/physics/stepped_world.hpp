@@ -39,6 +39,7 @@ struct SteppedStepStats {
     int contacts = 0;           // pairs with a contact constraint
     int points = 0;
     int impacts = 0;            // resolved at their time of impact (Continuous::TimeOfImpact)
+    int recycled = 0;           // pairs whose manifold was carried on, not collided (contact_recycling.hpp)
     double maxPenetration = 0;  // m, deepest overlap at the start of the step (>= 0)
 };
 
@@ -119,7 +120,11 @@ private:
     double toiTolerance() const { return 1e-3 * slop_; }
     // Adds the pair's contact unless none of m's points is within `margin`; `previous` is the
     // pair's contact of the last step (previousContact), or null.
-    bool addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous);
+    // `kept`: the manifold m was recycled from (the pair's last contact's), or null when m is fresh.
+    bool addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous,
+                    const KeptManifold* kept);
+    Pose poseOf(int i) const;             // at the step's start
+    double extentOf(int a, int b) const;  // the larger moving body's bounding radius
     Manifold collidePair(int a, int b, double tolerance) const;
     void resolveImpacts();
     void warmStartAllContacts();
@@ -142,6 +147,7 @@ private:
     Vec2 gravity_;
     WorldSettings world_;    // gravity, friction, each body's restitution, the rule and the pairs (pairRestitution)
     double h_, slop_, threshold_;
+    double recycleLimit_ = 0;  // m, SteppedSettings::recycleDistance (0: off)
     double sceneSize_ = 1;  // m (world.hpp's sceneSize): sets the speed below which approach is round-off
     double time_ = 0;
     std::vector<double> radius_;             // bounding radius of each body
@@ -164,6 +170,7 @@ private:
         double margin;
         bool atStart;  // touching already, met right at the end of the last step
         const ContactConstraint* previous;  // the pair's contact in the last step (in previous_), or null
+        const KeptManifold* kept;           // what m was recycled from (in previous_), or null
     };
     std::vector<Approach> approaching_;
     std::vector<ContactConstraint> contacts_, previous_;
