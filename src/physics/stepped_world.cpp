@@ -163,7 +163,17 @@ bool SteppedWorld::advance(double dt, double end) {
     clock.lap(profile_.impacts);
     // The contacts in colours of independent contacts, prepared and solved four at a time; the
     // few left over (the overflow) one by one after them.
-    colourContacts(contacts_, moving_, colours_, colourUsed_);
+    // The colouring is a function of each contact's pair and whether it has two points: a step
+    // with the same contacts as the last (a resting pile) keeps the last step's colours.
+    bool sameContacts = !colours_.start.empty() && colourKeys_.size() == contacts_.size();
+    colourKeys_.resize(contacts_.size());
+    for (size_t i = 0; i < contacts_.size(); ++i) {
+        const ContactConstraint& c = contacts_[i];
+        const std::uint64_t key = std::uint64_t(c.a) << 33 | std::uint64_t(c.b) << 1 | (c.pointCount == 2);
+        sameContacts = sameContacts && colourKeys_[i] == key;
+        colourKeys_[i] = key;
+    }
+    if (!sameContacts) colourContacts(contacts_, moving_, colours_, colourUsed_);
     if (wideOn_) {
         wide_.load(contacts_, colours_, solver_, moving_, models_.rotation, settings_.warmStart);
         prepareContacts(contacts_, wide_.overflow(), solver_, models_.rotation, settings_.warmStart);
@@ -201,7 +211,7 @@ bool SteppedWorld::advance(double dt, double end) {
         clock.lap(profile_.relax);
     }
     if (wideOn_) wide_.store(contacts_);
-    applyRestitution(contacts_, solver_, threshold_, models_.rotation);
+    if (anyRestitution_) applyRestitution(contacts_, solver_, threshold_, models_.rotation);
     clock.lap(profile_.restitution);
     if (joints) {
         joints_.applyRestitution(solver_, threshold_);
@@ -456,13 +466,14 @@ void SteppedWorld::updateContacts() {
     const double hertz = std::min(settings_.contactHertz, 0.25 * settings_.rate * settings_.substeps);
     softness_ = makeSoft(hertz, settings_.dampingRatio, dt_ / settings_.substeps);
     staticSoftness_ = makeSoft(2 * hertz, settings_.dampingRatio, dt_ / settings_.substeps);
-    // Each box's or polygon's world vertices and normals, once per step rather than once per pair.
+    // Each box's or polygon's world vertices and normals, once per step rather than once per pair,
+    // and only for those a pair collides (collidePair): most resting pairs recycle their manifold.
     polygons_.resize(bodies_.size());
-    for (size_t i = 0; i < bodies_.size(); ++i)
-        if (isConvexPolygon(bodies_[i].shape)) polygons_[i] = worldPolygon(bodies_[i], turn_[i]);
+    polygonDone_.assign(bodies_.size(), 0);
     std::swap(previous_, contacts_);
     cursor_ = 0;
     contacts_.clear();
+    anyRestitution_ = false;
     impactEvents_.clear();
     ToiSettings toi;
     toi.tolerance = toiTolerance();
@@ -554,19 +565,53 @@ double SteppedWorld::extentOf(int a, int b) const {
     return std::max(bodies_[a].isStatic ? 0.0 : radius_[a], bodies_[b].isStatic ? 0.0 : radius_[b]);
 }
 
-// collide() at the step's start, from the world polygons of updateContacts: the same bits.
-Manifold SteppedWorld::collidePair(int a, int b, double tolerance) const {
+// collide() at the step's start, from each body's world polygon of this step: the same bits.
+Manifold SteppedWorld::collidePair(int a, int b, double tolerance) {
     if (isConvexPolygon(bodies_[a].shape) && isConvexPolygon(bodies_[b].shape))
-        return collidePolygons(polygons_[a], polygons_[b], tolerance);
+        return collidePolygons(worldPolygonOf(a), worldPolygonOf(b), tolerance);
     return collide(bodies_[a], bodies_[b], tolerance);
+}
+
+const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
+    if (!polygonDone_[i]) {
+        polygons_[i] = worldPolygon(bodies_[i], turn_[i]);
+        polygonDone_[i] = 1;
+    }
+    return polygons_[i];
 }
 
 bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous,
                               const KeptManifold* kept) {
+    // A recycled manifold whose points all stay within the margin, as they did last step: last
+    // step's contact, copied (its kept manifold with it), gets the new geometry and carries its
+    // impulses as a new contact would (from zero, by carryImpulses: the same bits). The prepare
+    // rewrites every other field. Saves building and zeroing a constraint of 600 bytes per pair.
+    bool same = kept && previous->pointCount == m.pointCount;
+    for (int i = 0; same && i < m.pointCount; ++i) same = m.points[i].separation <= margin;
+    if (same) {
+        ContactConstraint& c = contacts_.emplace_back(*previous);
+        setContact(c, a, b, m, margin);
+        for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
+        carryImpulses(c, previous);
+        return true;
+    }
     // Built on the stack and copied in: built in place (emplace_back, popped when no point is
     // near) the constraint's 448 bytes are zeroed with rep stos straight into memory that is no
     // longer in L1, measured slower than this copy (pour-1000's narrow phase 167 us against 157).
     ContactConstraint c;
+    setContact(c, a, b, m, margin);
+    if (c.pointCount == 0) return false;
+    // A recycled manifold stays kept as it was found; a fresh one of two polygons is kept now.
+    if (kept) c.kept = *kept;
+    else if (recycleLimit_ > 0 && isConvexPolygon(bodies_[a].shape) && isConvexPolygon(bodies_[b].shape))
+        c.kept = keepManifold(m, poseOf(a), poseOf(b));
+    carryImpulses(c, previous);
+    contacts_.push_back(c);
+    return true;
+}
+
+// The pair's mu, e and spring, and m's points within the margin (pointCount 0: none is).
+void SteppedWorld::setContact(ContactConstraint& c, int a, int b, const Manifold& m, double margin) {
     c.a = a;
     c.b = b;
     c.normal = m.normal;
@@ -576,6 +621,8 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, co
     c.friction = uniform ? world_.friction : pairFriction(world_, a, b);
     // A pair that sticks meets perfectly plastically (then a weld holds it: findSoftSticks).
     c.restitution = uniform ? world_.restitution : sticksOnImpact(a, b) ? 0.0 : pairRestitution(world_, a, b);
+    anyRestitution_ |= c.restitution != 0;
+    c.pointCount = 0;
     for (int i = 0; i < m.pointCount; ++i) {
         if (m.points[i].separation > margin) continue;
         ContactPointConstraint& cp = c.points[c.pointCount++];
@@ -584,17 +631,9 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, co
         cp.baseSeparation = m.points[i].separation;
         cp.localAnchorA = turn_[a].applyInverse(cp.rA);  // rotate(rA, -angle), same bits
     }
-    if (c.pointCount == 0) return false;
     // Against a static body the spring is twice as stiff (Box2D v3's static softness): there is
     // only one body's mass in it, so the same frequency would be half as firm.
     c.softness = (bodies_[a].isStatic || bodies_[b].isStatic) ? staticSoftness_ : softness_;
-    // A recycled manifold stays kept as it was found; a fresh one of two polygons is kept now.
-    if (kept) c.kept = *kept;
-    else if (recycleLimit_ > 0 && isConvexPolygon(bodies_[a].shape) && isConvexPolygon(bodies_[b].shape))
-        c.kept = keepManifold(m, poseOf(a), poseOf(b));
-    carryImpulses(c, previous);
-    contacts_.push_back(c);
-    return true;
 }
 
 // Impacts within the step, in time order, each resolved exactly as the event-driven solver does

@@ -123,9 +123,11 @@ private:
     // `kept`: the manifold m was recycled from (the pair's last contact's), or null when m is fresh.
     bool addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous,
                     const KeptManifold* kept);
+    void setContact(ContactConstraint& c, int a, int b, const Manifold& m, double margin);
     Pose poseOf(int i) const;             // at the step's start
     double extentOf(int a, int b) const;  // the larger moving body's bounding radius
-    Manifold collidePair(int a, int b, double tolerance) const;
+    Manifold collidePair(int a, int b, double tolerance);
+    const WorldPolygon& worldPolygonOf(int i);  // this step's, made on first use
     void resolveImpacts();
     void warmStartAllContacts();
     void solveAllContacts(const ContactSolveSettings& solve, bool useBias);
@@ -157,6 +159,7 @@ private:
     std::vector<Aabb> boxes_;
     std::vector<Rotation> turn_;             // each body's angle at the step's start, as cos and sin
     std::vector<WorldPolygon> polygons_;     // each box or polygon in world coordinates at the step's start
+    std::vector<char> polygonDone_;          // per body: polygons_ holds this step's (worldPolygonOf)
     BroadPhase broadPhase_;
     std::vector<std::pair<int, int>> pairs_;
     std::vector<Aabb> fat_;                      // the boxes the grid last saw (findCandidatePairs)
@@ -174,11 +177,13 @@ private:
     };
     std::vector<Approach> approaching_;
     std::vector<ContactConstraint> contacts_, previous_;
+    bool anyRestitution_ = false;  // some contact of the step has e > 0 (else applyRestitution has nothing to do)
     Softness softness_, staticSoftness_;  // the contacts' springs for this step (updateContacts)
     std::vector<SolverBody> solver_;
     std::vector<char> moving_;               // per body: not static (colourContacts)
     ContactColours colours_;                 // the contacts' solve order, colour by colour
     std::vector<std::uint64_t> colourUsed_;  // colourContacts' scratch
+    std::vector<std::uint64_t> colourKeys_;  // each contact's pair and point count, as last coloured
     WideContacts wide_;                      // the coloured contacts, four to a block
     bool wideOn_ = false;                    // settings_.wideContacts, where the CPU has AVX2
     std::vector<ImpactEvent> impactEvents_;
