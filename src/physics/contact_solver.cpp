@@ -272,7 +272,8 @@ inline void solveContact(ContactConstraint& c, std::vector<SolverBody>& bodies, 
         }
         A.v = Vec2(vAx, vAy), A.w = wA;
         B.v = Vec2(vBx, vBy), B.w = wB;
-        if (pushed) A.pushed = B.pushed = true;
+        // Only integratePositions reads the mark, between the biased pass and the relax pass.
+        if (pushed && useBias) A.pushed = B.pushed = true;
     }
 }
 }  // namespace

@@ -45,7 +45,9 @@ struct alignas(32) SolverBody {
     double cosDq = 1, sinDq = 0;  // of dq
     double dq = 0;           // rad, rotation since the start of the step
     double invMass = 0, invI = 0;
-    bool pushed = false;     // took a contact impulse in this sub-step
+    // Took a contact impulse in this sub-step's warm start or biased pass (integratePositions
+    // reads it, before the relax pass, which does not mark it).
+    bool pushed = false;
 };
 static_assert(sizeof(Vec2) == 16 && offsetof(SolverBody, w) == 16 && offsetof(SolverBody, dp) == 32 &&
                   offsetof(SolverBody, cosDq) == 48 && offsetof(SolverBody, sinDq) == 56,

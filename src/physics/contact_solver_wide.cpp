@@ -91,6 +91,7 @@ struct LaneBodies {
 // Only moving bodies are written (a static body's velocity never changes): several lanes of
 // one colour may hold the same static body. The velocity row is written whole, its fourth
 // double (SolverBody::unused) with it.
+template <bool markPushed = true>
 [[gnu::always_inline]] inline void scatter(const WideBlock& c, const Lanes& g, SolverBody* bodies, const char* moving) {
     const Wide zero{};
     const Columns ra = transpose(g.vAx, g.vAy, g.wA, zero), rb = transpose(g.vBx, g.vBy, g.wB, zero);
@@ -98,11 +99,11 @@ struct LaneBodies {
     for (int l = 0; l < kLanes; ++l) {
         if (c.a[l] >= 0 && moving[c.a[l]]) {
             putVelocityRow(bodies + c.a[l], rowsA[l]);
-            if (g.pushed[l]) bodies[c.a[l]].pushed = true;
+            if (markPushed && g.pushed[l]) bodies[c.a[l]].pushed = true;
         }
         if (c.b[l] >= 0 && moving[c.b[l]]) {
             putVelocityRow(bodies + c.b[l], rowsB[l]);
-            if (g.pushed[l]) bodies[c.b[l]].pushed = true;
+            if (markPushed && g.pushed[l]) bodies[c.b[l]].pushed = true;
         }
     }
 }
@@ -310,7 +311,7 @@ void solvePass(WideBlock* blocks, size_t count, SolverBody* bodies, const char* 
                 solveFrictionRow(c, p, g, rough & p.valid);
             }
         }
-        scatter(c, g, bodies, moving);
+        scatter<useBias>(c, g, bodies, moving);  // SolverBody::pushed: marked by the biased pass only
     }
 }
 
