@@ -343,11 +343,11 @@ void SteppedWorld::recordJointedImpacts() {
 }
 
 // How far any point of body i can move in one step: |v| h + |w| rho h + |g| h^2 / 2, from the
-// per-step terms of findCandidatePairs (spin_, fall_).
+// per-step terms of findCandidatePairs (PairBody::spin, fall_).
 double SteppedWorld::reachOverStep(int i) const {
-    const Body& b = bodies_[i];
+    const PairBody& b = pairBody_[i];
     if (b.isStatic) return 0;
-    return (b.velocity.norm() + spin_[i]) * dt_ + fall_;
+    return (b.velocity.norm() + b.spin) * dt_ + fall_;
 }
 
 namespace {
@@ -361,13 +361,13 @@ double closingBound(const Vec2& va, double wa, double rhoA, const Vec2& ga, cons
 }  // namespace
 
 // closingBound at the step's start, from the per-body terms of findCandidatePairs, to the bit:
-// spin_ holds each |w| rho and fall_ |g| dt^2 / 2 as closingBound computes them; ga - gb is
+// PairBody::spin holds each |w| rho and fall_ |g| dt^2 / 2 as closingBound computes them; ga - gb is
 // exactly 0 between two moving bodies (and two static ones), whose term 0.5 * 0 * dt * dt = +0
 // leaves the sum as it is, and +-g between a moving and a static one, whose norm is |g|'s.
 double SteppedWorld::closingOverStep(int a, int b) const {
-    const Body& A = bodies_[a];
-    const Body& B = bodies_[b];
-    const double closing = ((A.velocity - B.velocity).norm() + spin_[a] + spin_[b]) * dt_;
+    const PairBody& A = pairBody_[a];
+    const PairBody& B = pairBody_[b];
+    const double closing = ((A.velocity - B.velocity).norm() + A.spin + B.spin) * dt_;
     return A.isStatic != B.isStatic ? closing + fall_ : closing;
 }
 
@@ -408,11 +408,11 @@ void SteppedWorld::findCandidatePairs() {
     // The terms of each body's reach that pairs share (reachOverStep, closingOverStep), once per
     // step: the fall under gravity, and each body's |w| rho.
     fall_ = 0.5 * gravity_.norm() * dt_ * dt_;
-    spin_.resize(bodies_.size());
+    pairBody_.resize(bodies_.size());
     for (size_t i = 0; i < bodies_.size(); ++i) {
         const Body& b = bodies_[i];
         turn_[i] = Rotation(b.angle);
-        spin_[i] = std::abs(b.angularVelocity) * radius_[i];
+        pairBody_[i] = {b.position, b.velocity, b.angularVelocity, std::abs(b.angularVelocity) * radius_[i], b.isStatic, isCircle(b.shape)};
         // The shape's own box (a long wall is not a square the size of its length), grown.
         Vec2 half;
         if (const Box* box = std::get_if<Box>(&b.shape)) {
@@ -508,11 +508,13 @@ void SteppedWorld::updateContacts() {
         // threshold is 0 and every impact stays exact.
         // Two circles meet in closed form (meetingTime), to any closeness; other pairs count as
         // touching within conservative advancement's tolerance.
-        const bool closedForm = isCircle(bodies_[a].shape) && isCircle(bodies_[b].shape) && gravityOn(a) == gravityOn(b);
+        const PairBody &A = pairBody_[a], &B = pairBody_[b];
+        // gravityOn(a) == gravityOn(b): both static, both moving, or no gravity.
+        const bool closedForm = A.circle && B.circle && (A.isStatic == B.isStatic || gravity_ == Vec2::Zero());
         const double band = closedForm ? 0.0 : toiTolerance();
         const double touching = previous ? slop_ : band;
         const Vec2 x = m.points[0].point;
-        const double approach = (bodies_[a].pointVelocity(x) - bodies_[b].pointVelocity(x)).dot(m.normal);
+        const double approach = (A.pointVelocity(x) - B.pointVelocity(x)).dot(m.normal);
         const bool settling = m.separation <= 4 * slop_ && approach < threshold_ && (approach > 0 || threshold_ > 0);
         if (settings_.continuous == Continuous::TimeOfImpact && !settling) {
             // A new pair that starts the step touching and closing met right at the end of the
@@ -524,8 +526,8 @@ void SteppedWorld::updateContacts() {
             }
         }
         if ((pairHasContact_[pair] = addContact(a, b, m, margin, previous, kept))) {
-            inContact[a] |= !bodies_[a].isStatic;
-            inContact[b] |= !bodies_[b].isStatic;
+            inContact[a] |= !A.isStatic;
+            inContact[b] |= !B.isStatic;
         }
     }
     // A pair apart at the start meets in this step: an exact event (resolveImpacts) between
@@ -583,16 +585,24 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
 bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous,
                               const KeptManifold* kept) {
     // A recycled manifold whose points all stay within the margin, as they did last step: last
-    // step's contact, copied (its kept manifold with it), gets the new geometry and carries its
-    // impulses as a new contact would (from zero, by carryImpulses: the same bits). The prepare
-    // rewrites every other field. Saves building and zeroing a constraint of 600 bytes per pair.
+    // step's contact, copied (its kept manifold with it), gets the new geometry and keeps its
+    // impulses point for point, which is what carryImpulses gives a new contact when every point
+    // is still near its old self (it tries the old points in order); else carryImpulses is
+    // asked. The prepare rewrites every other field. The same bits as building the contact anew,
+    // without building and zeroing a constraint of 600 bytes per pair.
     bool same = kept && previous->pointCount == m.pointCount;
     for (int i = 0; same && i < m.pointCount; ++i) same = m.points[i].separation <= margin;
     if (same) {
         ContactConstraint& c = contacts_.emplace_back(*previous);
         setContact(c, a, b, m, margin);
-        for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
-        carryImpulses(c, previous);
+        bool inPlace = settings_.warmStart && previous->normal.dot(c.normal) >= 0.95;
+        const double near = carryDistance(a, b);
+        for (int i = 0; inPlace && i < c.pointCount; ++i)
+            inPlace = (previous->points[i].localAnchorA - c.points[i].localAnchorA).squaredNorm() <= near * near;
+        if (!inPlace) {
+            for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
+            carryImpulses(c, previous);
+        }
         return true;
     }
     // Built on the stack and copied in: built in place (emplace_back, popped when no point is
@@ -990,10 +1000,12 @@ bool SteppedWorld::hasContactNow(int a, int b) const {
 // Warm start: a point that persists from the last step (same pair, anchor on body A within a
 // small distance) starts from the impulse it ended with. `old` is the pair's last contact
 // (previousContact), or null.
+double SteppedWorld::carryDistance(int a, int b) const { return 0.1 * std::min(radius_[a], radius_[b]) + 2 * slop_; }
+
 void SteppedWorld::carryImpulses(ContactConstraint& fresh, const ContactConstraint* old) {
     if (!settings_.warmStart || !old) return;
     if (old->normal.dot(fresh.normal) < 0.95) return;  // the contact turned: start afresh
-    const double near = 0.1 * std::min(radius_[fresh.a], radius_[fresh.b]) + 2 * slop_;
+    const double near = carryDistance(fresh.a, fresh.b);
     bool used[2] = {false, false};  // each old point warm-starts one new point at most
     for (int i = 0; i < fresh.pointCount; ++i) {
         ContactPointConstraint& cp = fresh.points[i];

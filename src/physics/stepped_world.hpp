@@ -139,6 +139,7 @@ private:
         int a, b;
     };
     void carryImpulses(ContactConstraint& fresh, const ContactConstraint* old);
+    double carryDistance(int a, int b) const;  // m: an old point this near a new one warm-starts it
     bool hasContactNow(int a, int b) const;  // the pair has one in this step
     const ContactConstraint* previousContact(int a, int b) const;
     mutable size_t cursor_ = 0;          // previousContact's place in previous_
@@ -153,7 +154,16 @@ private:
     double sceneSize_ = 1;  // m (world.hpp's sceneSize): sets the speed below which approach is round-off
     double time_ = 0;
     std::vector<double> radius_;             // bounding radius of each body
-    std::vector<double> spin_;               // each body's |w| rho at the step's start (findCandidatePairs)
+    // What the narrow phase reads of a body for each of its pairs, side by side (a Body is 272
+    // bytes, these fields of it far apart): the step's start, as findCandidatePairs found it.
+    struct PairBody {
+        Vec2 position, velocity;
+        double angularVelocity;
+        double spin;  // |w| rho, the term of its reach that pairs share (closingOverStep)
+        bool isStatic, circle;
+        Vec2 pointVelocity(const Vec2& x) const { return velocity + cross(angularVelocity, x - position); }  // Body's, to the bit
+    };
+    std::vector<PairBody> pairBody_;
     double fall_ = 0;                        // |g| dt^2 / 2 for the step (findCandidatePairs)
     std::vector<bool> isStatic_;
     std::vector<Aabb> boxes_;
