@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <emmintrin.h>
+
 namespace impulse {
 namespace {
 
@@ -15,14 +17,38 @@ struct FaceSeparation {
 // `other` lies outside it. The largest of these is > 0 exactly when the convex shapes are apart
 // (in 2D a separating axis, if any, is a face normal of one of them), and never exceeds their
 // distance (a gap measured along one axis).
+//
+// Two faces at a time, one in each lane of an SSE2 register, so the two faces' min chains run
+// side by side. Each lane does what the one-face loop did, in the same order, so the same bits:
+//   deepest_i = std::min(deepest_i, (o_k - r_i).dot(n_i)) for k = 0, 1, ... in turn,
+// with (o - r).dot(n) = (o.x - r.x) * n.x + (o.y - r.y) * n.y (Eigen's 2-vector dot: the x
+// product plus the y product), and std::min(a, b) = (b < a ? b : a) = MINPD(b, a) lane by lane
+// (MINPD(x, y) is x < y ? x : y: on a tie of +0 and -0 or on a NaN it keeps y, as std::min keeps
+// a). A polygon of an odd count puts its last face in both lanes and ignores the second.
+// kCount: the count of both polygons when the caller knows it (4: two boxes), 0 otherwise.
+template <int kCount>
 FaceSeparation maxFaceSeparation(const WorldPolygon& ref, const WorldPolygon& other) {
-    FaceSeparation best{-INFINITY, 0};
-    for (int i = 0; i < ref.count; ++i) {
-        double deepest = INFINITY;
-        for (int k = 0; k < other.count; ++k)
-            deepest = std::min(deepest, (other.vertex[k] - ref.vertex[i]).dot(ref.normal[i]));
-        if (deepest > best.separation) best = {deepest, i};  // strict: the first face wins ties
+    const int refCount = kCount ? kCount : ref.count;
+    const int otherCount = kCount ? kCount : other.count;
+    double deepest[Polygon::kMaxVertices + 1];
+    for (int i = 0; i < refCount; i += 2) {
+        const int j = i + 1 < refCount ? i + 1 : i;
+        const __m128d ri = _mm_loadu_pd(ref.vertex[i].data()), rj = _mm_loadu_pd(ref.vertex[j].data());
+        const __m128d ni = _mm_loadu_pd(ref.normal[i].data()), nj = _mm_loadu_pd(ref.normal[j].data());
+        const __m128d rx = _mm_unpacklo_pd(ri, rj), ry = _mm_unpackhi_pd(ri, rj);
+        const __m128d nx = _mm_unpacklo_pd(ni, nj), ny = _mm_unpackhi_pd(ni, nj);
+        __m128d d = _mm_set1_pd(INFINITY);
+        for (int k = 0; k < otherCount; ++k) {
+            const __m128d o = _mm_loadu_pd(other.vertex[k].data());
+            const __m128d ox = _mm_unpacklo_pd(o, o), oy = _mm_unpackhi_pd(o, o);
+            const __m128d s = _mm_add_pd(_mm_mul_pd(_mm_sub_pd(ox, rx), nx), _mm_mul_pd(_mm_sub_pd(oy, ry), ny));
+            d = _mm_min_pd(s, d);
+        }
+        _mm_storeu_pd(&deepest[i], d);
     }
+    FaceSeparation best{-INFINITY, 0};
+    for (int i = 0; i < refCount; ++i)
+        if (deepest[i] > best.separation) best = {deepest[i], i};  // strict: the first face wins ties
     return best;
 }
 
@@ -77,11 +103,14 @@ WorldPolygon worldPolygon(const Body& body, const Rotation& q) {
     return g;
 }
 
-// Two boxes or convex polygons: SAT for the reference face, the incident edge clipped to its side
-// planes (Box2D's b2ClipPolygons), 1 or 2 points.
-Manifold collidePolygons(const WorldPolygon& ga, const WorldPolygon& gb, double tolerance) {
-    const FaceSeparation sa = maxFaceSeparation(ga, gb);
-    const FaceSeparation sb = maxFaceSeparation(gb, ga);
+namespace {
+
+// collidePolygons for polygons of kCount vertices each (4: two boxes, the common case, so the
+// loops have fixed counts), or of any counts (kCount 0): the same code, so the same bits.
+template <int kCount>
+Manifold collidePair(const WorldPolygon& ga, const WorldPolygon& gb, double tolerance) {
+    const FaceSeparation sa = maxFaceSeparation<kCount>(ga, gb);
+    const FaceSeparation sb = maxFaceSeparation<kCount>(gb, ga);
 
     // The reference face is the face of least penetration (largest separation). When the two
     // bodies' best faces tie within the tolerance (corner on corner, or two equal faces flush),
@@ -108,15 +137,17 @@ Manifold collidePolygons(const WorldPolygon& ga, const WorldPolygon& gb, double 
     // The incident edge is the edge of the other body most anti-parallel to the reference normal.
     int incEdge = 0;
     double minDot = INFINITY;
-    for (int k = 0; k < inc.count; ++k) {
+    const int incCount = kCount ? kCount : inc.count;
+    const int refCount = kCount ? kCount : ref.count;
+    for (int k = 0; k < incCount; ++k) {
         const double d = inc.normal[k].dot(nRef);
         if (d < minDot - 1e-12) minDot = d, incEdge = k;
     }
     std::array<ClipVertex, 2> incident = {ClipVertex{inc.vertex[incEdge], true},
-                                          ClipVertex{inc.vertex[nextEdge(incEdge, inc.count)], true}};
+                                          ClipVertex{inc.vertex[nextEdge(incEdge, incCount)], true}};
 
     // Clip the incident edge to the side planes of the reference face.
-    const Vec2 v1 = ref.vertex[refEdge], v2 = ref.vertex[nextEdge(refEdge, ref.count)];
+    const Vec2 v1 = ref.vertex[refEdge], v2 = ref.vertex[nextEdge(refEdge, refCount)];
     const Vec2 t = (v2 - v1).normalized();
     std::array<ClipVertex, 2> c1{}, c2{};
     Manifold m;
@@ -152,6 +183,15 @@ Manifold collidePolygons(const WorldPolygon& ga, const WorldPolygon& gb, double 
     m.faceNormalOfBody1 = !refIsB || m.pointCount == 2;
     m.faceNormalOfBody2 = refIsB || m.pointCount == 2;
     return m;
+}
+
+}  // namespace
+
+// Two boxes or convex polygons: SAT for the reference face, the incident edge clipped to its side
+// planes (Box2D's b2ClipPolygons), 1 or 2 points.
+Manifold collidePolygons(const WorldPolygon& ga, const WorldPolygon& gb, double tolerance) {
+    if (ga.count == 4 && gb.count == 4) return collidePair<4>(ga, gb, tolerance);
+    return collidePair<0>(ga, gb, tolerance);
 }
 
 }  // namespace impulse
