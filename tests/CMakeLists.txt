@@ -27,7 +27,8 @@ add_executable(physics_tests
   test_joints_exact.cpp
   test_stepped_joints.cpp
   test_hinged_chain.cpp
-  test_bench.cpp)
+  test_bench.cpp
+  test_world_polygon_same_bits.cpp)
 target_link_libraries(physics_tests PRIVATE impulse_physics impulse_scenes doctest::doctest)
 doctest_discover_tests(physics_tests)
 
