@@ -27,7 +27,7 @@ struct FaceSeparation {
 // a). A polygon of an odd count puts its last face in both lanes and ignores the second.
 // kCount: the count of both polygons when the caller knows it (4: two boxes), 0 otherwise.
 template <int kCount>
-FaceSeparation maxFaceSeparation(const WorldPolygon& ref, const WorldPolygon& other) {
+[[gnu::always_inline]] inline FaceSeparation maxFaceSeparation(const WorldPolygon& ref, const WorldPolygon& other) {
     const int refCount = kCount ? kCount : ref.count;
     const int otherCount = kCount ? kCount : other.count;
     double deepest[Polygon::kMaxVertices + 1];
@@ -109,8 +109,32 @@ namespace {
 // loops have fixed counts), or of any counts (kCount 0): the same code, so the same bits.
 template <int kCount>
 Manifold collidePair(const WorldPolygon& ga, const WorldPolygon& gb, double tolerance) {
+    // The tie rule's centre-to-centre distance, taken before the SAT (whose outcome it does not
+    // depend on) so its square root runs alongside; unused when the faces do not tie.
+    const Vec2 d = gb.centre - ga.centre;
+    const double len = d.norm();
     const FaceSeparation sa = maxFaceSeparation<kCount>(ga, gb);
     const FaceSeparation sb = maxFaceSeparation<kCount>(gb, ga);
+
+    // The reference face's unit tangent, (v2 - v1).normalized(), for both candidate faces (sa's
+    // of a, sb's of b) at once, before the choice between them: the square root and the division
+    // then run alongside the choice instead of after it. Eigen's normalized() is
+    // v / sqrt(x * x + y * y) when x * x + y * y > 0, else v: the same operations lane by lane.
+    const int countA = kCount ? kCount : ga.count;
+    const int countB = kCount ? kCount : gb.count;
+    const Vec2 edgeA = ga.vertex[nextEdge(sa.edge, countA)] - ga.vertex[sa.edge];
+    const Vec2 edgeB = gb.vertex[nextEdge(sb.edge, countB)] - gb.vertex[sb.edge];
+    Vec2 tangentA, tangentB;
+    {
+        const __m128d ex = _mm_set_pd(edgeB.x(), edgeA.x()), ey = _mm_set_pd(edgeB.y(), edgeA.y());
+        const __m128d n2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
+        const __m128d norms = _mm_sqrt_pd(n2);
+        const __m128d positive = _mm_cmpgt_pd(n2, _mm_setzero_pd());
+        const __m128d tx = _mm_or_pd(_mm_and_pd(positive, _mm_div_pd(ex, norms)), _mm_andnot_pd(positive, ex));
+        const __m128d ty = _mm_or_pd(_mm_and_pd(positive, _mm_div_pd(ey, norms)), _mm_andnot_pd(positive, ey));
+        _mm_storeu_pd(tangentA.data(), _mm_unpacklo_pd(tx, ty));
+        _mm_storeu_pd(tangentB.data(), _mm_unpackhi_pd(tx, ty));
+    }
 
     // The reference face is the face of least penetration (largest separation). When the two
     // bodies' best faces tie within the tolerance (corner on corner, or two equal faces flush),
@@ -121,8 +145,6 @@ Manifold collidePair(const WorldPolygon& ga, const WorldPolygon& gb, double tole
     if (sb.separation > sa.separation + tolerance) refIsB = true;
     else if (sa.separation > sb.separation + tolerance) refIsB = false;
     else {
-        const Vec2 d = gb.centre - ga.centre;
-        const double len = d.norm();
         const double alignA = alignment(ga.normal[sa.edge], d, len);
         const double alignB = alignment(gb.normal[sb.edge], Vec2(-d), len);
         if (std::abs(alignA - alignB) > 1e-12) refIsB = alignB > alignA;
@@ -148,7 +170,7 @@ Manifold collidePair(const WorldPolygon& ga, const WorldPolygon& gb, double tole
 
     // Clip the incident edge to the side planes of the reference face.
     const Vec2 v1 = ref.vertex[refEdge], v2 = ref.vertex[nextEdge(refEdge, refCount)];
-    const Vec2 t = (v2 - v1).normalized();
+    const Vec2 t = refIsB ? tangentB : tangentA;
     std::array<ClipVertex, 2> c1{}, c2{};
     Manifold m;
     m.normal = refIsB ? Vec2(-nRef) : nRef;
