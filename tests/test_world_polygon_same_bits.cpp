@@ -1,9 +1,9 @@
 // collidePolygons (world_polygon.cpp) is written for speed: its separating-axis test runs two faces
 // at a time in SSE2 lanes, two boxes take loops of fixed count 4, and the reference face's tangent
 // is worked out for both candidate faces before the choice. All of that must change no bit of any
-// result. Here the plain loops it replaced, kept word for word as the reference, against it on
-// many inputs: random boxes and polygons, flush stacks, corners on corners, a body against its own
-// copy, signed zeros, and raw polygons of made-up numbers (ties everywhere, infinities, NaNs).
+// result. Here the plain loops it replaced, their code as it was, are the reference, against it
+// on many inputs: random boxes and polygons, flush stacks, corners on corners, a body against its
+// own copy, signed zeros, and raw polygons of made-up numbers (ties everywhere, infinities, NaNs).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -124,9 +124,12 @@ Manifold referenceCollidePolygons(const WorldPolygon& ga, const WorldPolygon& gb
 
 // ---- The comparison. ----
 
-std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+// A double's bits, every NaN as one: which NaN comes out of an operation on two NaNs depends on
+// the order of its operands, which the compiler may swap (to it a * b is b * a), so the old code
+// itself gave no particular NaN; whether the result is a NaN, and everything else, is compared.
+std::uint64_t bits(double x) { return std::isnan(x) ? 0x7ff8000000000000ull : std::bit_cast<std::uint64_t>(x); }
 
-// Every field, bit for bit (so +0 is not -0, and a NaN must be the same NaN), unused points too.
+// Every field, bit for bit (so +0 is not -0), unused points too.
 bool sameBits(const Manifold& a, const Manifold& b) {
     if (bits(a.normal.x()) != bits(b.normal.x()) || bits(a.normal.y()) != bits(b.normal.y())) return false;
     if (a.pointCount != b.pointCount || bits(a.separation) != bits(b.separation)) return false;
