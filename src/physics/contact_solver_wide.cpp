@@ -1,5 +1,7 @@
 #include "contact_solver_wide.hpp"
 
+#include <stdexcept>
+
 namespace impulse {
 
 namespace {
@@ -57,24 +59,16 @@ struct Columns {
     return {__builtin_shuffle(t0, t2, Index{0, 1, 4, 5}), __builtin_shuffle(t1, t3, Index{0, 1, 4, 5}),
             __builtin_shuffle(t0, t2, Index{2, 3, 6, 7}), __builtin_shuffle(t1, t3, Index{2, 3, 6, 7})};
 }
-[[gnu::always_inline]] inline Columns columnsOf(const SolverBody* const (&X)[kLanes], int row) {
+[[gnu::always_inline]] inline Columns columnsOf(const SolverBody* const* X, int row) {
     return transpose(loadRow(X[0], row), loadRow(X[1], row), loadRow(X[2], row), loadRow(X[3], row));
 }
 
-// The bodies of a block's lanes: an empty lane (index -1) reads the resting static noBody.
+// The bodies of a block's lanes, as load() found them (an empty lane: the resting static noBody).
 struct LaneBodies {
-    const SolverBody* A[kLanes];
-    const SolverBody* B[kLanes];
+    const SolverBody* const* A;
+    const SolverBody* const* B;
 };
-[[gnu::always_inline]] inline LaneBodies bodiesOf(const WideBlock& c, const SolverBody* bodies,
-                                                  const SolverBody* none) {
-    LaneBodies x;
-    for (int l = 0; l < kLanes; ++l) {
-        x.A[l] = c.a[l] >= 0 ? bodies + c.a[l] : none;
-        x.B[l] = c.b[l] >= 0 ? bodies + c.b[l] : none;
-    }
-    return x;
-}
+[[gnu::always_inline]] inline LaneBodies bodiesOf(const WideBlock& c) { return {c.bodyA, c.bodyB}; }
 
 [[gnu::always_inline]] inline Lanes gather(const WideBlock& c, const LaneBodies& x, bool positions) {
     Lanes g;
@@ -226,10 +220,10 @@ struct WideRow {
 // always in: with rotation off the inverse inertias are 0 and add nothing, bit for bit.
 [[gnu::always_inline]] inline Wide inverseOrZero(Wide k) { return k > 0 ? 1 / k : Wide{}; }
 
-void prepareBlocks(WideBlock* blocks, size_t count, const SolverBody* bodies, const SolverBody* none) {
+void prepareBlocks(WideBlock* blocks, size_t count) {
     for (size_t i = 0; i < count; ++i) {
         WideBlock& c = blocks[i];
-        const Lanes g = gather(c, bodiesOf(c, bodies, none), false);
+        const Lanes g = gather(c, bodiesOf(c), false);
         const Wide tx = c.ny, ty = -c.nx;
         const Wide mA = c.invMassA, mB = c.invMassB, iA = c.invIA, iB = c.invIB;
         for (int q = 0; q < 2; ++q) {
@@ -259,11 +253,10 @@ void prepareBlocks(WideBlock* blocks, size_t count, const SolverBody* bodies, co
     }
 }
 
-void warmStartBlocks(const WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving,
-                     const SolverBody* none) {
+void warmStartBlocks(const WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving) {
     for (size_t i = 0; i < count; ++i) {
         const WideBlock& c = blocks[i];
-        Lanes g = gather(c, bodiesOf(c, bodies, none), false);
+        Lanes g = gather(c, bodiesOf(c), false);
         const Wide tx = c.ny, ty = -c.nx;
         for (int q = 0; q < (c.twoPoints ? 2 : 1); ++q) {
             const WidePoint& p = c.p[q];
@@ -288,12 +281,11 @@ void warmStartBlocks(const WideBlock* blocks, size_t count, SolverBody* bodies, 
 // One pass over the blocks, made twice: with the bias a constant, the relax pass's rows (mass
 // scale 1, impulse scale 0) fold to the rigid rows, x * 1 being x to the bit.
 template <bool useBias>
-void solvePass(WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving, const SolverBody* none,
-               const ContactSolveSettings& s) {
+void solvePass(WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving, const ContactSolveSettings& s) {
     const bool friction = s.friction && !useBias;
     for (size_t i = 0; i < count; ++i) {
         WideBlock& c = blocks[i];
-        Lanes g = gather(c, bodiesOf(c, bodies, none), true);
+        Lanes g = gather(c, bodiesOf(c), true);
         // A block's rows that no lane needs are skipped: a lane without them would do nothing.
         const int points = c.twoPoints ? 2 : 1;
         WideMask blocked{};
@@ -315,10 +307,10 @@ void solvePass(WideBlock* blocks, size_t count, SolverBody* bodies, const char* 
     }
 }
 
-void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving, const SolverBody* none,
-                 const ContactSolveSettings& s, bool useBias) {
-    if (useBias) solvePass<true>(blocks, count, bodies, moving, none, s);
-    else solvePass<false>(blocks, count, bodies, moving, none, s);
+void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving, const ContactSolveSettings& s,
+                 bool useBias) {
+    if (useBias) solvePass<true>(blocks, count, bodies, moving, s);
+    else solvePass<false>(blocks, count, bodies, moving, s);
 }
 
 }  // namespace
@@ -327,10 +319,17 @@ void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const char
 
 bool WideContacts::available() { return __builtin_cpu_supports("avx2"); }
 
+// The blocks point at the bodies they were loaded with: other bodies would be read wrong.
+void WideContacts::checkBodies(const std::vector<SolverBody>& bodies) const {
+    if (bodies.data() != loaded_)
+        throw std::invalid_argument("WideContacts: solved with other bodies than it was loaded with");
+}
+
 void WideContacts::load(const std::vector<ContactConstraint>& contacts, const ContactColours& colours,
                         const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation,
                         bool warmStart) {
     moving_ = &moving;
+    loaded_ = bodies.data();
     const int coloured = colours.colourCount() - 1;  // the last colour is the overflow
     // Every field of every lane is written below, so the blocks are sized, not cleared (zeroing
     // 1.4 kB per block took an eighth of the load).
@@ -349,6 +348,7 @@ void WideContacts::load(const std::vector<ContactConstraint>& contacts, const Co
                 if (i < 0) {
                     // An empty lane: no points, no mass, a normal of length 1.
                     w.a[l] = w.b[l] = -1;
+                    w.bodyA[l] = w.bodyB[l] = noBody();
                     w.nx[l] = 1, w.ny[l] = 0, w.friction[l] = 0;
                     w.biasRate[l] = 0, w.massScale[l] = 1, w.impulseScale[l] = 0;
                     w.invMassA[l] = w.invIA[l] = w.invMassB[l] = w.invIB[l] = 0;
@@ -363,6 +363,7 @@ void WideContacts::load(const std::vector<ContactConstraint>& contacts, const Co
                 const ContactConstraint& c = contacts[i];
                 const SolverBody &A = bodies[c.a], &B = bodies[c.b];
                 w.a[l] = c.a, w.b[l] = c.b;
+                w.bodyA[l] = &A, w.bodyB[l] = &B;
                 w.nx[l] = c.normal.x(), w.ny[l] = c.normal.y(), w.friction[l] = c.friction;
                 w.biasRate[l] = c.softness.biasRate, w.massScale[l] = c.softness.massScale;
                 w.impulseScale[l] = c.softness.impulseScale;
@@ -388,15 +389,17 @@ void WideContacts::load(const std::vector<ContactConstraint>& contacts, const Co
         }
     }
     overflow_ = std::span<const int>(colours.order).subspan(size_t(colours.start[coloured]));
-    prepareBlocks(blocks_.data(), blocks_.size(), bodies.data(), noBody());
+    prepareBlocks(blocks_.data(), blocks_.size());
 }
 
 void WideContacts::warmStart(std::vector<SolverBody>& bodies) const {
-    warmStartBlocks(blocks_.data(), blocks_.size(), bodies.data(), moving_->data(), noBody());
+    checkBodies(bodies);
+    warmStartBlocks(blocks_.data(), blocks_.size(), bodies.data(), moving_->data());
 }
 
 void WideContacts::solve(std::vector<SolverBody>& bodies, const ContactSolveSettings& s, bool useBias) {
-    solveBlocks(blocks_.data(), blocks_.size(), bodies.data(), moving_->data(), noBody(), s, useBias);
+    checkBodies(bodies);
+    solveBlocks(blocks_.data(), blocks_.size(), bodies.data(), moving_->data(), s, useBias);
 }
 
 void WideContacts::store(std::vector<ContactConstraint>& contacts) const {

@@ -39,6 +39,8 @@ struct WidePoint {
 struct WideBlock {
     int contact[kLanes];  // index into the contacts, -1 for an empty lane
     int a[kLanes], b[kLanes];  // body indices (an empty lane: -1)
+    const SolverBody* bodyA[kLanes];  // the same bodies, read by the passes (an empty lane: a
+    const SolverBody* bodyB[kLanes];  // static body at rest), set once by load()
     Wide nx, ny, friction;
     Wide biasRate, massScale, impulseScale;  // the contact's spring (Softness)
     Wide invMassA, invIA, invMassB, invIB;
@@ -61,6 +63,7 @@ public:
               const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation, bool warmStart);
     // warmStartContacts and solveContacts for the packed contacts: the same bits as those
     // solving the contacts one by one in the colours' order (tests/test_contact_solver_wide.cpp).
+    // `bodies` must be the vector load() was given, unmoved (else std::invalid_argument).
     void warmStart(std::vector<SolverBody>& bodies) const;
     void solve(std::vector<SolverBody>& bodies, const ContactSolveSettings& s, bool useBias);
     // Writes each packed contact's accumulated impulses back to its ContactConstraint, with what
@@ -74,6 +77,8 @@ private:
     std::vector<WideBlock> blocks_;
     std::span<const int> overflow_;
     const std::vector<char>* moving_ = nullptr;
+    const SolverBody* loaded_ = nullptr;  // the bodies load() saw: warmStart and solve must get the same
+    void checkBodies(const std::vector<SolverBody>& bodies) const;  // throws std::invalid_argument if not
 };
 
 }  // namespace impulse

@@ -509,18 +509,21 @@ void SteppedWorld::updateContacts() {
         // Two circles meet in closed form (meetingTime), to any closeness; other pairs count as
         // touching within conservative advancement's tolerance.
         const PairBody &A = pairBody_[a], &B = pairBody_[b];
-        // gravityOn(a) == gravityOn(b): both static, both moving, or no gravity.
-        const bool closedForm = A.circle && B.circle && (A.isStatic == B.isStatic || gravity_ == Vec2::Zero());
-        const double band = closedForm ? 0.0 : toiTolerance();
-        const double touching = previous ? slop_ : band;
-        const Vec2 x = m.points[0].point;
-        const double approach = (A.pointVelocity(x) - B.pointVelocity(x)).dot(m.normal);
-        const bool settling = m.separation <= 4 * slop_ && approach < threshold_ && (approach > 0 || threshold_ > 0);
-        if (settings_.continuous == Continuous::TimeOfImpact && !settling) {
+        // A lasting contact within the slop stays a contact whatever its approach (below): the
+        // resting pairs, most of a pile's, skip the rest of the test.
+        const bool lasting = previous && m.separation <= slop_;
+        if (settings_.continuous == Continuous::TimeOfImpact && !lasting) {
+            // gravityOn(a) == gravityOn(b): both static, both moving, or no gravity.
+            const bool closedForm = A.circle && B.circle && (A.isStatic == B.isStatic || gravity_ == Vec2::Zero());
+            const double band = closedForm ? 0.0 : toiTolerance();
+            const double touching = previous ? slop_ : band;
+            const Vec2 x = m.points[0].point;
+            const double approach = (A.pointVelocity(x) - B.pointVelocity(x)).dot(m.normal);
+            const bool settling = m.separation <= 4 * slop_ && approach < threshold_ && (approach > 0 || threshold_ > 0);
             // A new pair that starts the step touching and closing met right at the end of the
             // last step: an impact at t = 0.
             const bool atStart = !previous && m.separation <= band && m.separation >= -toiTolerance() && approach > 0;
-            if (atStart || m.separation > touching) {
+            if (!settling && (atStart || m.separation > touching)) {
                 approaching.push_back({pair, m, margin, atStart, previous, kept});
                 continue;
             }
