@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 
 #include "physics/contact_colouring.hpp"
 #include "physics/contact_solver_wide.hpp"
@@ -156,7 +157,7 @@ TEST_CASE("wide contact solve: four contacts at a time give the same bits as one
         for (const unsigned seed : {1u, 2u, 3u}) {
             INFO("seed " << seed << (rotation ? ", with rotation" : ", without rotation"));
             // 20 bodies and 300 contacts overflow the colours; 300 bodies and 400 contacts do not.
-            for (const auto [n, m] : {std::pair(20, 300), std::pair(300, 400)}) {
+            for (const auto& [n, m] : {std::pair(20, 300), std::pair(300, 400)}) {
                 Problem one = randomProblem(seed, n, 3, m, rotation);
                 Problem wide = one;
                 // What the prepare gives is left for the wide path to find again.
@@ -192,6 +193,26 @@ TEST_CASE("wide contact solve: four contacts at a time give the same bits as one
                 CHECK(std::any_of(one.bodies.begin(), one.bodies.end(), [](const SolverBody& b) { return b.pushed; }));
             }
         }
+}
+
+TEST_CASE("wide contact solve: passes given other bodies than the blocks were loaded with are refused, not read wrong") {
+    if (!WideContacts::available()) {
+        MESSAGE("this CPU has no AVX2: the wide solver is never used here");
+        return;
+    }
+    Problem p = randomProblem(7, 30, 2, 40, true);
+    ContactColours colours;
+    std::vector<std::uint64_t> scratch;
+    colourContacts(p.contacts, p.moving, colours, scratch);
+    WideContacts w;
+    w.load(p.contacts, colours, p.bodies, p.moving, true, true);
+    std::vector<SolverBody> copy = p.bodies;  // equal values, other storage
+    ContactSolveSettings s;
+    s.invH = 240;
+    CHECK_THROWS_AS(w.warmStart(copy), std::invalid_argument);
+    CHECK_THROWS_AS(w.solve(copy, s, true), std::invalid_argument);
+    CHECK_NOTHROW(w.warmStart(p.bodies));
+    CHECK_NOTHROW(w.solve(p.bodies, s, true));
 }
 
 TEST_CASE("wide contact solve: the pyramid and the pour end in the same state with the wide solve on and off") {
