@@ -141,11 +141,12 @@ struct WideRow {
 
 // The two-point block solve (contact_solver.cpp's solveBlock), in the lanes of `active`.
 // Returns the lanes it solved; the others are left as they were.
-[[gnu::always_inline]] inline WideMask solveBlockRows(WideBlock& c, Lanes& g, const ContactSolveSettings& s, bool useBias, WideMask active) {
+[[gnu::always_inline]] inline WideMask solveBlockRows(WideBlock& c, Lanes& g, const ContactSolveSettings& s, bool useBias, WideMask active,
+                                                     const Wide (&separation)[2]) {
     WidePoint& p1 = c.p[0];
     WidePoint& p2 = c.p[1];
-    const WideRow r1 = rowOf(separationOf(p1, g), c, s, useBias);
-    const WideRow r2 = rowOf(separationOf(p2, g), c, s, useBias);
+    const WideRow r1 = rowOf(separation[0], c, s, useBias);
+    const WideRow r2 = rowOf(separation[1], c, s, useBias);
     const Wide k11 = c.k11, k12 = c.k12, k22 = c.k22;
     const Wide l1 = p1.normalImpulse, l2 = p2.normalImpulse;
     const Wide b1 = normalVelocity(g, c, p1.rnA, p1.rnB) + r1.bias;
@@ -193,8 +194,8 @@ struct WideRow {
 
 // One point's normal row, in the lanes of `active` (contact_solver.cpp's one-by-one solve).
 [[gnu::always_inline]] inline void solveNormalRow(WideBlock& c, WidePoint& p, Lanes& g, const ContactSolveSettings& s, bool useBias,
-                    WideMask active) {
-    const WideRow r = rowOf(separationOf(p, g), c, s, useBias);
+                    WideMask active, Wide separation) {
+    const WideRow r = rowOf(separation, c, s, useBias);
     const Wide vn = normalVelocity(g, c, p.rnA, p.rnB);
     const Wide fresh = maxOf(p.normalImpulse - p.normalMass * r.massScale * (vn + r.bias) - r.impulseScale * p.normalImpulse, Wide{});
     const Wide j = active ? fresh - p.normalImpulse : Wide{};
@@ -288,13 +289,17 @@ void solvePass(WideBlock* blocks, size_t count, SolverBody* bodies, const char* 
         Lanes g = gather(c, bodiesOf(c), true);
         // A block's rows that no lane needs are skipped: a lane without them would do nothing.
         const int points = c.twoPoints ? 2 : 1;
+        // Each point's separation now, once for the pass (the bodies' poses do not change in it),
+        // so that the turns and the centres' shift need not stay in registers past here.
+        Wide separation[2];
+        for (int k = 0; k < points; ++k) separation[k] = separationOf(c.p[k], g);
         WideMask blocked{};
-        if (c.anyBlock) blocked = solveBlockRows(c, g, s, useBias, c.block);
+        if (c.anyBlock) blocked = solveBlockRows(c, g, s, useBias, c.block, separation);
         const WideMask single = ~blocked;
         if (anyOf(single & c.p[0].valid))
             for (int k = 0; k < points; ++k) {
-                WidePoint& p = c.p[s.reverse ? points - 1 - k : k];
-                solveNormalRow(c, p, g, s, useBias, single & p.valid);
+                const int q = s.reverse ? points - 1 - k : k;
+                solveNormalRow(c, c.p[q], g, s, useBias, single & c.p[q].valid, separation[q]);
             }
         if (friction && c.anyFriction) {
             const WideMask rough = c.friction != 0;
