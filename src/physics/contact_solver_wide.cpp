@@ -86,18 +86,19 @@ struct LaneBodies {
 // one colour may hold the same static body. The velocity row is written whole, its fourth
 // double (SolverBody::unused) with it.
 template <bool markPushed = true>
-[[gnu::always_inline]] inline void scatter(const WideBlock& c, const Lanes& g, SolverBody* bodies, const char* moving) {
+[[gnu::always_inline]] inline void scatter(const WideBlock& c, const Lanes& g, SolverBody* bodies) {
     const Wide zero{};
     const Columns ra = transpose(g.vAx, g.vAy, g.wA, zero), rb = transpose(g.vBx, g.vBy, g.wB, zero);
     const Wide rowsA[kLanes] = {ra.c0, ra.c1, ra.c2, ra.c3}, rowsB[kLanes] = {rb.c0, rb.c1, rb.c2, rb.c3};
+    const int pushed = markPushed ? __builtin_ia32_movmskpd256(Wide(g.pushed)) : 0;  // a bit per lane
     for (int l = 0; l < kLanes; ++l) {
-        if (c.a[l] >= 0 && moving[c.a[l]]) {
-            putVelocityRow(bodies + c.a[l], rowsA[l]);
-            if (markPushed && g.pushed[l]) bodies[c.a[l]].pushed = true;
+        if (const int a = c.moveA[l]; a >= 0) {
+            putVelocityRow(bodies + a, rowsA[l]);
+            if (pushed >> l & 1) bodies[a].pushed = true;
         }
-        if (c.b[l] >= 0 && moving[c.b[l]]) {
-            putVelocityRow(bodies + c.b[l], rowsB[l]);
-            if (markPushed && g.pushed[l]) bodies[c.b[l]].pushed = true;
+        if (const int b = c.moveB[l]; b >= 0) {
+            putVelocityRow(bodies + b, rowsB[l]);
+            if (pushed >> l & 1) bodies[b].pushed = true;
         }
     }
 }
@@ -254,7 +255,7 @@ void prepareBlocks(WideBlock* blocks, size_t count) {
     }
 }
 
-void warmStartBlocks(const WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving) {
+void warmStartBlocks(const WideBlock* blocks, size_t count, SolverBody* bodies) {
     for (size_t i = 0; i < count; ++i) {
         const WideBlock& c = blocks[i];
         Lanes g = gather(c, bodiesOf(c), false);
@@ -275,14 +276,14 @@ void warmStartBlocks(const WideBlock* blocks, size_t count, SolverBody* bodies, 
             g.wB = on ? g.wB + c.invIB * mB : g.wB;
             g.pushed |= on;
         }
-        scatter(c, g, bodies, moving);
+        scatter(c, g, bodies);
     }
 }
 
 // One pass over the blocks, made twice: with the bias a constant, the relax pass's rows (mass
 // scale 1, impulse scale 0) fold to the rigid rows, x * 1 being x to the bit.
 template <bool useBias>
-void solvePass(WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving, const ContactSolveSettings& s) {
+void solvePass(WideBlock* blocks, size_t count, SolverBody* bodies, const ContactSolveSettings& s) {
     const bool friction = s.friction && !useBias;
     for (size_t i = 0; i < count; ++i) {
         WideBlock& c = blocks[i];
@@ -308,14 +309,13 @@ void solvePass(WideBlock* blocks, size_t count, SolverBody* bodies, const char* 
                 solveFrictionRow(c, p, g, rough & p.valid);
             }
         }
-        scatter<useBias>(c, g, bodies, moving);  // SolverBody::pushed: marked by the biased pass only
+        scatter<useBias>(c, g, bodies);  // SolverBody::pushed: marked by the biased pass only
     }
 }
 
-void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const char* moving, const ContactSolveSettings& s,
-                 bool useBias) {
-    if (useBias) solvePass<true>(blocks, count, bodies, moving, s);
-    else solvePass<false>(blocks, count, bodies, moving, s);
+void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const ContactSolveSettings& s, bool useBias) {
+    if (useBias) solvePass<true>(blocks, count, bodies, s);
+    else solvePass<false>(blocks, count, bodies, s);
 }
 
 }  // namespace
@@ -333,7 +333,6 @@ void WideContacts::checkBodies(const std::vector<SolverBody>& bodies) const {
 void WideContacts::load(const std::vector<ContactConstraint>& contacts, const ContactColours& colours,
                         const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation,
                         bool warmStart) {
-    moving_ = &moving;
     loaded_ = bodies.data();
     const int coloured = colours.colourCount() - 1;  // the last colour is the overflow
     // Every field of every lane is written below, so the blocks are sized, not cleared (zeroing
@@ -352,7 +351,7 @@ void WideContacts::load(const std::vector<ContactConstraint>& contacts, const Co
                 w.contact[l] = i;
                 if (i < 0) {
                     // An empty lane: no points, no mass, a normal of length 1.
-                    w.a[l] = w.b[l] = -1;
+                    w.a[l] = w.b[l] = w.moveA[l] = w.moveB[l] = -1;
                     w.bodyA[l] = w.bodyB[l] = noBody();
                     w.nx[l] = 1, w.ny[l] = 0, w.friction[l] = 0;
                     w.biasRate[l] = 0, w.massScale[l] = 1, w.impulseScale[l] = 0;
@@ -368,6 +367,7 @@ void WideContacts::load(const std::vector<ContactConstraint>& contacts, const Co
                 const ContactConstraint& c = contacts[i];
                 const SolverBody &A = bodies[c.a], &B = bodies[c.b];
                 w.a[l] = c.a, w.b[l] = c.b;
+                w.moveA[l] = moving[c.a] ? c.a : -1, w.moveB[l] = moving[c.b] ? c.b : -1;
                 w.bodyA[l] = &A, w.bodyB[l] = &B;
                 w.nx[l] = c.normal.x(), w.ny[l] = c.normal.y(), w.friction[l] = c.friction;
                 w.biasRate[l] = c.softness.biasRate, w.massScale[l] = c.softness.massScale;
@@ -399,12 +399,12 @@ void WideContacts::load(const std::vector<ContactConstraint>& contacts, const Co
 
 void WideContacts::warmStart(std::vector<SolverBody>& bodies) const {
     checkBodies(bodies);
-    warmStartBlocks(blocks_.data(), blocks_.size(), bodies.data(), moving_->data());
+    warmStartBlocks(blocks_.data(), blocks_.size(), bodies.data());
 }
 
 void WideContacts::solve(std::vector<SolverBody>& bodies, const ContactSolveSettings& s, bool useBias) {
     checkBodies(bodies);
-    solveBlocks(blocks_.data(), blocks_.size(), bodies.data(), moving_->data(), s, useBias);
+    solveBlocks(blocks_.data(), blocks_.size(), bodies.data(), s, useBias);
 }
 
 void WideContacts::store(std::vector<ContactConstraint>& contacts) const {

@@ -39,6 +39,7 @@ struct WidePoint {
 struct WideBlock {
     int contact[kLanes];  // index into the contacts, -1 for an empty lane
     int a[kLanes], b[kLanes];  // body indices (an empty lane: -1)
+    int moveA[kLanes], moveB[kLanes];  // the same where the body moves, else -1: the bodies a pass writes
     const SolverBody* bodyA[kLanes];  // the same bodies, read by the passes (an empty lane: a
     const SolverBody* bodyB[kLanes];  // static body at rest), set once by load()
     Wide nx, ny, friction;
@@ -56,9 +57,9 @@ public:
     // at a time (solveContacts over ContactColours::order), which gives the same bits.
     static bool available();
     // Packs the coloured contacts (every colour but the overflow) into blocks, then prepares
-    // them four at a time: prepareContact's arithmetic lane by lane, so the same bits. `moving`
-    // (per body: not static) must outlive the step: only moving bodies are written. The
-    // prepared masses and speeds reach the ContactConstraints with store().
+    // them four at a time: prepareContact's arithmetic lane by lane, so the same bits. Only the
+    // bodies `moving` marks (per body: not static) are written by the passes. The prepared
+    // masses and speeds reach the ContactConstraints with store().
     void load(const std::vector<ContactConstraint>& contacts, const ContactColours& colours,
               const std::vector<SolverBody>& bodies, const std::vector<char>& moving, bool rotation, bool warmStart);
     // warmStartContacts and solveContacts for the packed contacts: the same bits as those
@@ -76,7 +77,6 @@ public:
 private:
     std::vector<WideBlock> blocks_;
     std::span<const int> overflow_;
-    const std::vector<char>* moving_ = nullptr;
     const SolverBody* loaded_ = nullptr;  // the bodies load() saw: warmStart and solve must get the same
     void checkBodies(const std::vector<SolverBody>& bodies) const;  // throws std::invalid_argument if not
 };
