@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include "manifold.hpp"
 #include "vec.hpp"
@@ -29,6 +30,7 @@ struct Pose {
 // pose it was found at.
 struct KeptManifold {
     bool valid = false;            // false: nothing kept (a pair that is not two polygons, or new)
+    std::uint64_t id = 0;          // the keeper's number for it (0: none), to tell copies of it apart
     bool normalOnBody2 = false;    // the normal is a face normal of body 2 (else of body 1)
     Vec2 normal = Vec2(1, 0);      // in that body's frame
     std::array<Vec2, 2> anchor1{}, anchor2{};  // each point in body 1's and in body 2's frame

@@ -472,7 +472,7 @@ void SteppedWorld::updateContacts() {
     polygonDone_.assign(bodies_.size(), 0);
     std::swap(previous_, contacts_);
     cursor_ = 0;
-    contacts_.clear();
+    contactCount_ = 0;  // contacts_'s elements are slots to write over (nextContact)
     anyRestitution_ = false;
     impactEvents_.clear();
     ToiSettings toi;
@@ -539,7 +539,7 @@ void SteppedWorld::updateContacts() {
     // do: such a pair gets a speculative contact instead. A pair that does not meet gets nothing:
     // a speculative contact's straight-line prediction would push too early, along the wrong
     // normal.
-    const size_t lasting = contacts_.size();
+    const size_t lasting = contactCount_;
     for (const Approach& p : approaching) {
         const auto [a, b] = pairs_[p.pair];
         if (constrained(a) || constrained(b)) {
@@ -553,6 +553,7 @@ void SteppedWorld::updateContacts() {
         const std::optional<double> t = meetingTime(bodies_[a], a, bodies_[b], b, dt_, toi);
         if (t) impactEvents_.push_back({*t, a, b});
     }
+    contacts_.resize(contactCount_);
     // Both runs are in (a, b) order; merged, so the next step can look contacts up by pair.
     std::inplace_merge(contacts_.begin(), contacts_.begin() + long(lasting), contacts_.end(),
                        [](const ContactConstraint& x, const ContactConstraint& y) {
@@ -587,21 +588,28 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
 
 bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous,
                               const KeptManifold* kept) {
-    // A recycled manifold whose points all stay within the margin, as they did last step: last
-    // step's contact, copied (its kept manifold with it), gets the new geometry and keeps its
-    // impulses point for point, which is what carryImpulses gives a new contact when every point
-    // is still near its old self (it tries the old points in order); else carryImpulses is
-    // asked. The prepare rewrites every other field. The same bits as building the contact anew,
-    // without building and zeroing a constraint of 600 bytes per pair.
+    // A recycled manifold whose points all stay within the margin, as they did last step: the
+    // contact is written over a slot of contacts_ (usually the same pair's, of two steps ago,
+    // whose kept manifold is then already the one), gets the new geometry, and keeps the last
+    // step's impulses point for point, which is what carryImpulses gives a new contact when every
+    // point is still near its old self (it tries the old points in order); else carryImpulses is
+    // asked. The prepare rewrites every other field; a slot's points past pointCount are never
+    // read. The same bits as building the contact anew, without building or copying 600 bytes.
     bool same = kept && previous->pointCount == m.pointCount;
     for (int i = 0; same && i < m.pointCount; ++i) same = m.points[i].separation <= margin;
     if (same) {
-        ContactConstraint& c = contacts_.emplace_back(*previous);
+        ContactConstraint& c = nextContact();
+        if (c.kept.id != kept->id) c.kept = *kept;
         setContact(c, a, b, m, margin);
         bool inPlace = settings_.warmStart && previous->normal.dot(c.normal) >= 0.95;
         const double near = carryDistance(a, b);
-        for (int i = 0; inPlace && i < c.pointCount; ++i)
-            inPlace = (previous->points[i].localAnchorA - c.points[i].localAnchorA).squaredNorm() <= near * near;
+        for (int i = 0; i < c.pointCount; ++i) {
+            ContactPointConstraint& cp = c.points[i];
+            const ContactPointConstraint& old = previous->points[i];
+            inPlace = inPlace && (old.localAnchorA - cp.localAnchorA).squaredNorm() <= near * near;
+            cp.normalImpulse = old.normalImpulse;
+            cp.tangentImpulse = old.tangentImpulse;
+        }
         if (!inPlace) {
             for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
             carryImpulses(c, previous);
@@ -614,13 +622,23 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, co
     ContactConstraint c;
     setContact(c, a, b, m, margin);
     if (c.pointCount == 0) return false;
-    // A recycled manifold stays kept as it was found; a fresh one of two polygons is kept now.
+    // A recycled manifold stays kept as it was found; a fresh one of two polygons is kept now,
+    // with a number of its own (the slots above tell kept manifolds apart by it).
     if (kept) c.kept = *kept;
-    else if (recycleLimit_ > 0 && isConvexPolygon(bodies_[a].shape) && isConvexPolygon(bodies_[b].shape))
+    else if (recycleLimit_ > 0 && isConvexPolygon(bodies_[a].shape) && isConvexPolygon(bodies_[b].shape)) {
         c.kept = keepManifold(m, poseOf(a), poseOf(b));
+        c.kept.id = ++keptCount_;
+    }
     carryImpulses(c, previous);
-    contacts_.push_back(c);
+    nextContact() = c;
     return true;
+}
+
+// The next of contacts_'s slots: its elements stay from step to step (updateContacts trims
+// them to the contacts it made), so that a contact can be written over the one that was there.
+ContactConstraint& SteppedWorld::nextContact() {
+    if (contactCount_ == contacts_.size()) contacts_.emplace_back();
+    return contacts_[contactCount_++];
 }
 
 // The pair's mu, e and spring, and m's points within the margin (pointCount 0: none is).

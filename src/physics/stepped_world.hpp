@@ -140,6 +140,9 @@ private:
     };
     void carryImpulses(ContactConstraint& fresh, const ContactConstraint* old);
     double carryDistance(int a, int b) const;  // m: an old point this near a new one warm-starts it
+    ContactConstraint& nextContact();          // a slot of contacts_ for the next contact of the step
+    size_t contactCount_ = 0;                  // contacts_'s slots written in this step
+    std::uint64_t keptCount_ = 0;              // kept manifolds made so far (each one's KeptManifold::id)
     bool hasContactNow(int a, int b) const;  // the pair has one in this step
     const ContactConstraint* previousContact(int a, int b) const;
     mutable size_t cursor_ = 0;          // previousContact's place in previous_
