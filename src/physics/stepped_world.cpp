@@ -1058,13 +1058,13 @@ void SteppedWorld::loadSolverBodies() {
 void SteppedWorld::integrateVelocities(double h) {
     if (!models_.gravity) return;
     for (size_t i = 0; i < bodies_.size(); ++i)
-        if (!bodies_[i].isStatic) solver_[i].v += gravity_ * h;
+        if (moving_[i]) solver_[i].v += gravity_ * h;  // moving_: a byte per body, not a 272-byte Body per body
 }
 
 void SteppedWorld::integratePositions(double h) {
     const bool ballistic = settings_.integrator == Integrator::Ballistic && models_.gravity;
     for (size_t i = 0; i < bodies_.size(); ++i) {
-        if (bodies_[i].isStatic) continue;
+        if (!moving_[i]) continue;
         SolverBody& s = solver_[i];
         // Ballistic: v already holds v0 + g h, so v0 h + g h^2 / 2 = v h - g h^2 / 2.
         s.dp += (ballistic && !s.pushed) ? Vec2(s.v * h - 0.5 * gravity_ * h * h) : Vec2(s.v * h);
