@@ -586,8 +586,10 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
     return polygons_[i];
 }
 
-bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous,
-                              const KeptManifold* kept) {
+// The narrow phase's per-pair helpers are inlined into updateContacts (always_inline): they run
+// for every pair of every step, and their calls took 3% of pyramid-20's instructions.
+[[gnu::always_inline]] inline bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin,
+                                                            const ContactConstraint* previous, const KeptManifold* kept) {
     // A recycled manifold whose points all stay within the margin, as they did last step: the
     // contact is written over a slot of contacts_ (usually the same pair's, of two steps ago,
     // whose kept manifold is then already the one), gets the new geometry, and keeps the last
@@ -636,13 +638,14 @@ bool SteppedWorld::addContact(int a, int b, const Manifold& m, double margin, co
 
 // The next of contacts_'s slots: its elements stay from step to step (updateContacts trims
 // them to the contacts it made), so that a contact can be written over the one that was there.
-ContactConstraint& SteppedWorld::nextContact() {
+[[gnu::always_inline]] inline ContactConstraint& SteppedWorld::nextContact() {
     if (contactCount_ == contacts_.size()) contacts_.emplace_back();
     return contacts_[contactCount_++];
 }
 
 // The pair's mu, e and spring, and m's points within the margin (pointCount 0: none is).
-void SteppedWorld::setContact(ContactConstraint& c, int a, int b, const Manifold& m, double margin) {
+[[gnu::always_inline]] inline void SteppedWorld::setContact(ContactConstraint& c, int a, int b, const Manifold& m,
+                                                            double margin) {
     c.a = a;
     c.b = b;
     c.normal = m.normal;
@@ -1000,7 +1003,7 @@ void SteppedWorld::setVirtualStart(int i, const Body& atImpact, double t) {
 
 // The last step's contact of pair (a, b), or null. Pairs are asked for mostly in increasing
 // order, so a cursor walks forward and falls back to a binary search when asked out of order.
-const ContactConstraint* SteppedWorld::previousContact(int a, int b) const {
+[[gnu::always_inline]] inline const ContactConstraint* SteppedWorld::previousContact(int a, int b) const {
     const auto key = std::make_pair(a, b);
     auto before = [](const ContactConstraint& c, const std::pair<int, int>& k) { return std::make_pair(c.a, c.b) < k; };
     if (cursor_ > previous_.size() || (cursor_ > 0 && !before(previous_[cursor_ - 1], key)))
