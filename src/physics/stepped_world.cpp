@@ -961,7 +961,7 @@ namespace {
 // turns by up to a tenth of a radian: for |q| < 0.25 the series to q^16 and q^17 (terms left
 // out below 1e-26) is within 1 ulp of the true values, as libm is (2 million draws against
 // long double: cos 0.55 ulp, sin 1.0 ulp; libm 0.52). Beyond, libm.
-void turnOf(double q, double& c, double& s) {
+[[gnu::always_inline]] inline void turnOf(double q, double& c, double& s) {  // inlined: once per moving body per sub-step
     const double q2 = q * q;
     if (std::abs(q) < 1e-3) {
         c = 1 - q2 * (0.5 - q2 * (1.0 / 24 - q2 * (1.0 / 720)));
