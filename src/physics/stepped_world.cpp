@@ -619,8 +619,9 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
         return true;
     }
     // Built on the stack and copied in: built in place (emplace_back, popped when no point is
-    // near) the constraint's 448 bytes are zeroed with rep stos straight into memory that is no
-    // longer in L1, measured slower than this copy (pour-1000's narrow phase 167 us against 157).
+    // near) the constraint's bytes (448 then, 624 with its kept manifold) are zeroed with rep stos
+    // straight into memory that is no longer in L1, measured slower than this copy (pour-1000's
+    // narrow phase 167 us against 157).
     ContactConstraint c;
     setContact(c, a, b, m, margin);
     if (c.pointCount == 0) return false;
