@@ -16,8 +16,12 @@ const SolverBody* noBody() {
 // targets; they are called only where the CPU has it (WideContacts::available). They touch
 // plain arrays and built-in vectors only, so that no template of a header (std::vector, Eigen)
 // is instantiated for AVX2 here and then shared, out of line, with code run on any CPU.
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#endif
 
 namespace {
 
@@ -53,11 +57,11 @@ struct Columns {
     Wide c0, c1, c2, c3;
 };
 [[gnu::always_inline]] inline Columns transpose(Wide r0, Wide r1, Wide r2, Wide r3) {
-    using Index = long long __attribute__((vector_size(kLanes * sizeof(long long))));
-    const Wide t0 = __builtin_shuffle(r0, r1, Index{0, 4, 2, 6}), t1 = __builtin_shuffle(r0, r1, Index{1, 5, 3, 7});
-    const Wide t2 = __builtin_shuffle(r2, r3, Index{0, 4, 2, 6}), t3 = __builtin_shuffle(r2, r3, Index{1, 5, 3, 7});
-    return {__builtin_shuffle(t0, t2, Index{0, 1, 4, 5}), __builtin_shuffle(t1, t3, Index{0, 1, 4, 5}),
-            __builtin_shuffle(t0, t2, Index{2, 3, 6, 7}), __builtin_shuffle(t1, t3, Index{2, 3, 6, 7})};
+    // __builtin_shufflevector: GCC's (from 12) and clang's alike (the fuzz build is clang's).
+    const Wide t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6), t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
+    const Wide t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6), t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
+    return {__builtin_shufflevector(t0, t2, 0, 1, 4, 5), __builtin_shufflevector(t1, t3, 0, 1, 4, 5),
+            __builtin_shufflevector(t0, t2, 2, 3, 6, 7), __builtin_shufflevector(t1, t3, 2, 3, 6, 7)};
 }
 [[gnu::always_inline]] inline Columns columnsOf(const SolverBody* const* X, int row) {
     return transpose(loadRow(X[0], row), loadRow(X[1], row), loadRow(X[2], row), loadRow(X[3], row));
@@ -320,7 +324,11 @@ void solveBlocks(WideBlock* blocks, size_t count, SolverBody* bodies, const Cont
 
 }  // namespace
 
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 
 bool WideContacts::available() { return __builtin_cpu_supports("avx2"); }
 
