@@ -31,16 +31,16 @@ struct Pose {
 // A manifold from the full collision, kept in the two bodies' frames, with the bodies' relative
 // pose it was found at.
 struct KeptManifold {
-    bool valid = false;            // false: nothing kept (a pair that is not two polygons, or new)
     std::uint64_t id = 0;          // the keeper's number for it (0: none), to tell copies of it apart
-    bool normalOnBody2 = false;    // the normal is a face normal of body 2 (else of body 1)
-    Vec2 normal = Vec2(1, 0);      // in that body's frame
+    Vec2 normal = Vec2(1, 0);      // in the frame of the body whose face it is (normalOnBody2)
     std::array<Vec2, 2> anchor1{}, anchor2{};  // each point in body 1's and in body 2's frame
     std::array<double, 2> separation{};        // each point's, as found
     double manifoldSeparation = 0;             // the manifold's smallest separation, as found
-    int pointCount = 0;
+    int pointCount = 0;                        // 0: nothing kept (a pair that is not two polygons, or new)
     std::array<ContactFeature, 2> feature{};   // which corners meet, as found
     bool faceNormalOfBody1 = false, faceNormalOfBody2 = false;
+    // The normal is a face normal of body 2 only (else it turns with body 1).
+    bool normalOnBody2() const { return !faceNormalOfBody1 && faceNormalOfBody2; }
     Vec2 relativePosition = Vec2::Zero();      // body 2's centre in body 1's frame, then
     double relativeAngle = 0;                  // body 2's angle less body 1's, then (rad)
 };
@@ -55,13 +55,13 @@ KeptManifold keepManifold(const Manifold& m, const Pose& body1, const Pose& body
 // (Inline: it runs for every resting pair of every step, and its caller's poses are at hand.)
 inline bool recycleManifold(const KeptManifold& k, const Pose& body1, const Pose& body2, double extent, double limit,
                             Manifold& m) {
-    if (!k.valid) return false;
+    if (k.pointCount == 0) return false;  // nothing kept
     // moved < limit, without a square root: the turn's share first, then the centre's distance.
     const double turned = extent * std::abs(body2.angle - body1.angle - k.relativeAngle);
     if (!(turned < limit)) return false;  // NaN included
     const Vec2 shift = body1.turn.applyInverse(Vec2(body2.position - body1.position)) - k.relativePosition;
     if (!(shift.squaredNorm() < (limit - turned) * (limit - turned))) return false;
-    m.normal = (k.normalOnBody2 ? body2.turn : body1.turn).apply(k.normal);
+    m.normal = (k.normalOnBody2() ? body2.turn : body1.turn).apply(k.normal);
     m.pointCount = k.pointCount;
     m.faceNormalOfBody1 = k.faceNormalOfBody1;
     m.faceNormalOfBody2 = k.faceNormalOfBody2;
