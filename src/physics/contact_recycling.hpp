@@ -48,33 +48,51 @@ struct KeptManifold {
 // Keeps m, found with the bodies at these poses.
 KeptManifold keepManifold(const Manifold& m, const Pose& body1, const Pose& body2);
 
-// The kept manifold carried on to the bodies' poses now, into `out`; false (out untouched) when
-// body 2 has moved relative to body 1, since the manifold was found, by `limit` or more (m): the
-// distance its centre moved in body 1's frame plus `extent` (m, the larger moving body's bounding
-// radius) times the relative turn, a bound on how far any point of it moved, as in Box2D v3.
-// (Inline: it runs for every resting pair of every step, and its caller's poses are at hand.)
-inline bool recycleManifold(const KeptManifold& k, const Pose& body1, const Pose& body2, double extent, double limit,
-                            Manifold& m) {
+// Whether body 2 has moved relative to body 1, since the manifold was found, by less than
+// `limit` (m): the distance its centre moved in body 1's frame plus `extent` (m, the larger
+// moving body's bounding radius) times the relative turn, a bound on how far any point of it
+// moved, as in Box2D v3. False for NaN and when nothing is kept.
+inline bool withinRecycleLimit(const KeptManifold& k, const Pose& body1, const Pose& body2, double extent, double limit) {
     if (k.pointCount == 0) return false;  // nothing kept
     // moved < limit, without a square root: the turn's share first, then the centre's distance.
     const double turned = extent * std::abs(body2.angle - body1.angle - k.relativeAngle);
     if (!(turned < limit)) return false;  // NaN included
     const Vec2 shift = body1.turn.applyInverse(Vec2(body2.position - body1.position)) - k.relativePosition;
-    if (!(shift.squaredNorm() < (limit - turned) * (limit - turned))) return false;
-    m.normal = (k.normalOnBody2() ? body2.turn : body1.turn).apply(k.normal);
+    return shift.squaredNorm() < (limit - turned) * (limit - turned);
+}
+
+// The kept normal, turned with the face it belongs to.
+inline Vec2 carriedNormal(const KeptManifold& k, const Pose& body1, const Pose& body2) {
+    return (k.normalOnBody2() ? body2.turn : body1.turn).apply(k.normal);
+}
+
+// Kept point i carried on: its two anchors, found at one place, now apart by how the bodies
+// moved; the point is midway between them, and its separation has changed by how far apart
+// they moved along the (carried) normal.
+inline void carriedPoint(const KeptManifold& k, int i, const Pose& body1, const Pose& body2, const Vec2& normal,
+                         Vec2& point, double& separation) {
+    const Vec2 on1 = body1.position + body1.turn.apply(k.anchor1[i]);
+    const Vec2 on2 = body2.position + body2.turn.apply(k.anchor2[i]);
+    const Vec2 apart = on2 - on1;
+    point = on1 + 0.5 * apart;
+    separation = k.separation[i] + apart.dot(normal);
+}
+
+// The kept manifold carried on to the bodies' poses now, into `out`; false (out untouched) when
+// it may not be (withinRecycleLimit). (Inline: it runs for every resting pair of every step, and
+// its caller's poses are at hand.)
+inline bool recycleManifold(const KeptManifold& k, const Pose& body1, const Pose& body2, double extent, double limit,
+                            Manifold& m) {
+    if (!withinRecycleLimit(k, body1, body2, extent, limit)) return false;
+    m.normal = carriedNormal(k, body1, body2);
     m.pointCount = k.pointCount;
     m.faceNormalOfBody1 = k.faceNormalOfBody1;
     m.faceNormalOfBody2 = k.faceNormalOfBody2;
     m.part1 = m.part2 = -1;
     double change = INFINITY;  // the least change of a point's separation
     for (int i = 0; i < k.pointCount; ++i) {
-        // The point's two anchors, found at one place, now apart by how the bodies moved.
-        const Vec2 on1 = body1.position + body1.turn.apply(k.anchor1[i]);
-        const Vec2 on2 = body2.position + body2.turn.apply(k.anchor2[i]);
-        const Vec2 apart = on2 - on1;
         ContactPoint& p = m.points[i];
-        p.point = on1 + 0.5 * apart;
-        p.separation = k.separation[i] + apart.dot(m.normal);
+        carriedPoint(k, i, body1, body2, m.normal, p.point, p.separation);
         p.feature = k.feature[i];
         change = std::min(change, p.separation - k.separation[i]);
     }

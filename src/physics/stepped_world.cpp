@@ -412,7 +412,8 @@ void SteppedWorld::findCandidatePairs() {
     for (size_t i = 0; i < bodies_.size(); ++i) {
         const Body& b = bodies_[i];
         turn_[i] = Rotation(b.angle);
-        pairBody_[i] = {b.position, b.velocity, b.angularVelocity, std::abs(b.angularVelocity) * radius_[i], b.isStatic, isCircle(b.shape)};
+        pairBody_[i] = {b.position, b.velocity, b.angularVelocity, std::abs(b.angularVelocity) * radius_[i],
+                        b.angle, b.isStatic ? 0.0 : radius_[i], b.isStatic, isCircle(b.shape)};
         // The shape's own box (a long wall is not a square the size of its length), grown.
         Vec2 half;
         if (const Box* box = std::get_if<Box>(&b.shape)) {
@@ -474,6 +475,7 @@ void SteppedWorld::updateContacts() {
     cursor_ = 0;
     contactCount_ = 0;  // contacts_'s elements are slots to write over (nextContact)
     anyRestitution_ = false;
+    uniformRules_ = world_.pairs.empty() && world_.bodyRestitution.empty();
     impactEvents_.clear();
     ToiSettings toi;
     toi.tolerance = toiTolerance();
@@ -486,12 +488,12 @@ void SteppedWorld::updateContacts() {
     approaching.clear();
     for (size_t pair = 0; pair < pairs_.size(); ++pair) {
         const auto [a, b] = pairs_[pair];
-        // Speculative margin: the most the pair can close in one step.
-        const double margin =
-            settings_.continuous == Continuous::Off ? 0.0 : closingOverStep(a, b) + 4 * slop_;
         // The last step's contact of the pair, looked up once: it may hold a manifold to recycle,
         // it sets the touching band, rules out an impact at t = 0 and warm-starts the new contact.
         const ContactConstraint* const previous = previousContact(a, b);
+        // Most pairs of a pile or a stack are resting ones whose contact stays what it was.
+        if (previous && recycleLimit_ > 0 && refreshRestingContact(pair, a, b, *previous)) continue;
+        const double margin = marginOf(a, b);
         Manifold m;
         const bool recycled = previous && recycleLimit_ > 0 &&
                               recycleManifold(previous->kept, poseOf(a), poseOf(b), extentOf(a, b), recycleLimit_, m);
@@ -563,12 +565,20 @@ void SteppedWorld::updateContacts() {
     for (const ContactConstraint& c : contacts_) stats_.points += c.pointCount;
 }
 
-Pose SteppedWorld::poseOf(int i) const { return Pose{bodies_[i].position, bodies_[i].angle, turn_[i]}; }
+// The speculative margin: the most the pair can close in one step, and 4 slops (0 without
+// time of impact).
+[[gnu::always_inline]] inline double SteppedWorld::marginOf(int a, int b) const {
+    return settings_.continuous == Continuous::Off ? 0.0 : closingOverStep(a, b) + 4 * slop_;
+}
+
+[[gnu::always_inline]] inline Pose SteppedWorld::poseOf(int i) const {
+    return Pose{pairBody_[i].position, pairBody_[i].angle, turn_[i]};
+}
 
 // How far a point of a pair's moving bodies can be from its centre (Box2D v3's maxExtent; a
 // static body does not turn).
-double SteppedWorld::extentOf(int a, int b) const {
-    return std::max(bodies_[a].isStatic ? 0.0 : radius_[a], bodies_[b].isStatic ? 0.0 : radius_[b]);
+[[gnu::always_inline]] inline double SteppedWorld::extentOf(int a, int b) const {
+    return std::max(pairBody_[a].extent, pairBody_[b].extent);
 }
 
 // collide() at the step's start, from each body's world polygon of this step: the same bits.
@@ -603,19 +613,7 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
         ContactConstraint& c = nextContact();
         if (c.kept.id != kept->id) c.kept = *kept;
         setContact(c, a, b, m, margin);
-        bool inPlace = settings_.warmStart && previous->normal.dot(c.normal) >= 0.95;
-        const double near = carryDistance(a, b);
-        for (int i = 0; i < c.pointCount; ++i) {
-            ContactPointConstraint& cp = c.points[i];
-            const ContactPointConstraint& old = previous->points[i];
-            inPlace = inPlace && (old.localAnchorA - cp.localAnchorA).squaredNorm() <= near * near;
-            cp.normalImpulse = old.normalImpulse;
-            cp.tangentImpulse = old.tangentImpulse;
-        }
-        if (!inPlace) {
-            for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
-            carryImpulses(c, previous);
-        }
+        carryImpulsesInOrder(c, *previous);
         return true;
     }
     // Built on the stack and copied in: built in place (emplace_back, popped when no point is
@@ -647,28 +645,105 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
 // The pair's mu, e and spring, and m's points within the margin (pointCount 0: none is).
 [[gnu::always_inline]] inline void SteppedWorld::setContact(ContactConstraint& c, int a, int b, const Manifold& m,
                                                             double margin) {
+    setPair(c, a, b, m.normal);
+    c.pointCount = 0;
+    for (int i = 0; i < m.pointCount; ++i) {
+        if (m.points[i].separation > margin) continue;
+        setPoint(c.points[c.pointCount++], a, b, m.points[i].point, m.points[i].separation);
+    }
+}
+
+// The contact's bodies, normal, mu, e and spring.
+[[gnu::always_inline]] inline void SteppedWorld::setPair(ContactConstraint& c, int a, int b, const Vec2& normal) {
     c.a = a;
     c.b = b;
-    c.normal = m.normal;
+    c.normal = normal;
     // Without pair rules or bodies' own e (the benchmark's scenes) every pair has the scene's mu
     // and e, which is what pairFriction and pairRestitution return then: no search per pair.
-    const bool uniform = world_.pairs.empty() && world_.bodyRestitution.empty();
+    const bool uniform = uniformRules_;
     c.friction = uniform ? world_.friction : pairFriction(world_, a, b);
     // A pair that sticks meets perfectly plastically (then a weld holds it: findSoftSticks).
     c.restitution = uniform ? world_.restitution : sticksOnImpact(a, b) ? 0.0 : pairRestitution(world_, a, b);
     anyRestitution_ |= c.restitution != 0;
-    c.pointCount = 0;
-    for (int i = 0; i < m.pointCount; ++i) {
-        if (m.points[i].separation > margin) continue;
-        ContactPointConstraint& cp = c.points[c.pointCount++];
-        cp.rA = m.points[i].point - bodies_[a].position;
-        cp.rB = m.points[i].point - bodies_[b].position;
-        cp.baseSeparation = m.points[i].separation;
-        cp.localAnchorA = turn_[a].applyInverse(cp.rA);  // rotate(rA, -angle), same bits
-    }
     // Against a static body the spring is twice as stiff (Box2D v3's static softness): there is
     // only one body's mass in it, so the same frequency would be half as firm.
-    c.softness = (bodies_[a].isStatic || bodies_[b].isStatic) ? staticSoftness_ : softness_;
+    c.softness = (pairBody_[a].isStatic || pairBody_[b].isStatic) ? staticSoftness_ : softness_;
+}
+
+// A contact point at `point` (world, m), `separation` apart at the step's start.
+[[gnu::always_inline]] inline void SteppedWorld::setPoint(ContactPointConstraint& cp, int a, int b, const Vec2& point,
+                                                          double separation) {
+    cp.rA = point - pairBody_[a].position;
+    cp.rB = point - pairBody_[b].position;
+    cp.baseSeparation = separation;
+    cp.localAnchorA = turn_[a].applyInverse(cp.rA);  // rotate(rA, -angle), same bits
+}
+
+// The last step's impulses point for point, which is what carryImpulses gives a contact when
+// every point is still near its old self (it tries the old points in order); else carryImpulses
+// is asked. For a contact with as many points as `previous`, each point the same kept one.
+[[gnu::always_inline]] inline void SteppedWorld::carryImpulsesInOrder(ContactConstraint& c,
+                                                                      const ContactConstraint& previous) {
+    bool inPlace = settings_.warmStart && previous.normal.dot(c.normal) >= 0.95;
+    const double near = carryDistance(c.a, c.b);
+    for (int i = 0; i < c.pointCount; ++i) {
+        ContactPointConstraint& cp = c.points[i];
+        const ContactPointConstraint& old = previous.points[i];
+        inPlace = inPlace && (old.localAnchorA - cp.localAnchorA).squaredNorm() <= near * near;
+        cp.normalImpulse = old.normalImpulse;
+        cp.tangentImpulse = old.tangentImpulse;
+    }
+    if (!inPlace) {
+        for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
+        carryImpulses(c, &previous);
+    }
+}
+
+// The resting pair's path through updateContacts, taken in one go: the pair's last contact has a
+// kept manifold, which recycles (recycleManifold), every point of which stays within the margin
+// and the manifold within the slop, so that the general path would find it a lasting contact,
+// add it (addContact's recycled path) and count the bodies as in contact. The contact is written
+// straight from the kept manifold, without a Manifold in between: the same bits. False, having
+// changed nothing the step keeps, where any of that does not hold (the general path decides).
+[[gnu::always_inline]] inline bool SteppedWorld::refreshRestingContact(size_t pair, int a, int b,
+                                                                       const ContactConstraint& previous) {
+    const KeptManifold& k = previous.kept;
+    if (k.pointCount == 0 || k.pointCount != previous.pointCount) return false;
+    const Pose A = poseOf(a), B = poseOf(b);
+    if (!withinRecycleLimit(k, A, B, extentOf(a, b), recycleLimit_)) return false;
+    const Vec2 normal = carriedNormal(k, A, B);
+    std::array<Vec2, 2> point;
+    std::array<double, 2> separation{};
+    // The pair's speculative margin is worked out only for a point beyond its least value, which
+    // the resting pairs' points seldom are: its square root was a tenth of this path's time.
+    // (marginOf(a, b) >= floor: the bodies are finite at a step's start, their closing >= 0.)
+    const double floor = settings_.continuous == Continuous::Off ? 0.0 : 4 * slop_;
+    double margin = -INFINITY;  // not yet worked out
+    auto withinMargin = [&](double separation) {
+        if (separation <= floor) return true;
+        if (margin == -INFINITY) margin = marginOf(a, b);
+        return separation <= margin;
+    };
+    double change = INFINITY;  // as recycleManifold finds the manifold's separation
+    for (int i = 0; i < k.pointCount; ++i) {
+        carriedPoint(k, i, A, B, normal, point[i], separation[i]);
+        if (!withinMargin(separation[i])) return false;
+        change = std::min(change, separation[i] - k.separation[i]);
+    }
+    const double manifoldSeparation = k.manifoldSeparation + change;
+    if (!(manifoldSeparation <= slop_ && withinMargin(manifoldSeparation))) return false;
+    ContactConstraint& c = nextContact();
+    if (c.kept.id != k.id) c.kept = k;
+    setPair(c, a, b, normal);
+    c.pointCount = k.pointCount;
+    for (int i = 0; i < k.pointCount; ++i) setPoint(c.points[i], a, b, point[i], separation[i]);
+    carryImpulsesInOrder(c, previous);
+    stats_.recycled += 1;
+    stats_.maxPenetration = std::max(stats_.maxPenetration, -manifoldSeparation);
+    pairHasContact_[pair] = 1;
+    inContact_[a] |= !pairBody_[a].isStatic;
+    inContact_[b] |= !pairBody_[b].isStatic;
+    return true;
 }
 
 // Impacts within the step, in time order, each resolved exactly as the event-driven solver does

@@ -124,6 +124,11 @@ private:
     bool addContact(int a, int b, const Manifold& m, double margin, const ContactConstraint* previous,
                     const KeptManifold* kept);
     void setContact(ContactConstraint& c, int a, int b, const Manifold& m, double margin);
+    void setPair(ContactConstraint& c, int a, int b, const Vec2& normal);
+    void setPoint(ContactPointConstraint& cp, int a, int b, const Vec2& point, double separation);
+    void carryImpulsesInOrder(ContactConstraint& c, const ContactConstraint& previous);
+    bool refreshRestingContact(size_t pair, int a, int b, const ContactConstraint& previous);
+    double marginOf(int a, int b) const;  // the pair's speculative margin (m)
     Pose poseOf(int i) const;             // at the step's start
     double extentOf(int a, int b) const;  // the larger moving body's bounding radius
     Manifold collidePair(int a, int b, double tolerance);
@@ -163,6 +168,8 @@ private:
         Vec2 position, velocity;
         double angularVelocity;
         double spin;  // |w| rho, the term of its reach that pairs share (closingOverStep)
+        double angle;   // rad
+        double extent;  // its bounding radius, 0 for a static body (extentOf)
         bool isStatic, circle;
         Vec2 pointVelocity(const Vec2& x) const { return velocity + cross(angularVelocity, x - position); }  // Body's, to the bit
     };
@@ -190,7 +197,8 @@ private:
     };
     std::vector<Approach> approaching_;
     std::vector<ContactConstraint> contacts_, previous_;
-    bool anyRestitution_ = false;  // some contact of the step has e > 0 (else applyRestitution has nothing to do)
+    bool anyRestitution_ = false;
+    bool uniformRules_ = true;     // no pair rules or bodies' own e: every pair has the scene's mu and e (setPair)  // some contact of the step has e > 0 (else applyRestitution has nothing to do)
     Softness softness_, staticSoftness_;  // the contacts' springs for this step (updateContacts)
     std::vector<SolverBody> solver_;
     std::vector<char> moving_;               // per body: not static (colourContacts)
