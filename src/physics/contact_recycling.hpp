@@ -69,13 +69,20 @@ inline Vec2 carriedNormal(const KeptManifold& k, const Pose& body1, const Pose& 
 // Kept point i carried on: its two anchors, found at one place, now apart by how the bodies
 // moved; the point is midway between them, and its separation has changed by how far apart
 // they moved along the (carried) normal.
+// Written coordinate by coordinate, the same sums as Rotation::apply, Vec2's + and - and dot
+// (so the same bits): built as Vec2s from two halves, then read whole, the compiler spilled
+// them to the stack and stalled on reading back what it had just written in two (pyramid-20's
+// narrow phase went from 21 us to 33 with an unrelated change that moved its registers).
 inline void carriedPoint(const KeptManifold& k, int i, const Pose& body1, const Pose& body2, const Vec2& normal,
                          Vec2& point, double& separation) {
-    const Vec2 on1 = body1.position + body1.turn.apply(k.anchor1[i]);
-    const Vec2 on2 = body2.position + body2.turn.apply(k.anchor2[i]);
-    const Vec2 apart = on2 - on1;
-    point = on1 + 0.5 * apart;
-    separation = k.separation[i] + apart.dot(normal);
+    const double a1x = k.anchor1[i].x(), a1y = k.anchor1[i].y(), a2x = k.anchor2[i].x(), a2y = k.anchor2[i].y();
+    const double on1x = body1.position.x() + (body1.turn.c * a1x - body1.turn.s * a1y);
+    const double on1y = body1.position.y() + (body1.turn.s * a1x + body1.turn.c * a1y);
+    const double on2x = body2.position.x() + (body2.turn.c * a2x - body2.turn.s * a2y);
+    const double on2y = body2.position.y() + (body2.turn.s * a2x + body2.turn.c * a2y);
+    const double apartX = on2x - on1x, apartY = on2y - on1y;
+    point = Vec2(on1x + 0.5 * apartX, on1y + 0.5 * apartY);
+    separation = k.separation[i] + (apartX * normal.x() + apartY * normal.y());
 }
 
 // The kept manifold carried on to the bodies' poses now, into `out`; false (out untouched) when

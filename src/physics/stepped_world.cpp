@@ -364,7 +364,7 @@ double closingBound(const Vec2& va, double wa, double rhoA, const Vec2& ga, cons
 // PairBody::spin holds each |w| rho and fall_ |g| dt^2 / 2 as closingBound computes them; ga - gb is
 // exactly 0 between two moving bodies (and two static ones), whose term 0.5 * 0 * dt * dt = +0
 // leaves the sum as it is, and +-g between a moving and a static one, whose norm is |g|'s.
-double SteppedWorld::closingOverStep(int a, int b) const {
+[[gnu::always_inline]] inline double SteppedWorld::closingOverStep(int a, int b) const {
     const PairBody& A = pairBody_[a];
     const PairBody& B = pairBody_[b];
     const double closing = ((A.velocity - B.velocity).norm() + A.spin + B.spin) * dt_;
@@ -482,58 +482,23 @@ void SteppedWorld::updateContacts() {
     pairHasContact_.assign(pairs_.size(), 0);
     // First the lasting contacts, which mark the moving bodies that have one; then the pairs
     // coming from apart, which are impacts unless they run into a marked body (below).
-    std::vector<char>& inContact = inContact_;
-    inContact.assign(bodies_.size(), 0);
-    std::vector<Approach>& approaching = approaching_;  // kept between steps: no allocation once grown
-    approaching.clear();
+    inContact_.assign(bodies_.size(), 0);
+    approaching_.clear();  // kept between steps: no allocation once grown
     for (size_t pair = 0; pair < pairs_.size(); ++pair) {
         const auto [a, b] = pairs_[pair];
         // The last step's contact of the pair, looked up once: it may hold a manifold to recycle,
         // it sets the touching band, rules out an impact at t = 0 and warm-starts the new contact.
         const ContactConstraint* const previous = previousContact(a, b);
+        // The last step's contacts are read in order, 624 bytes each, faster than the hardware
+        // fetches them unasked: those two ahead are asked for (pyramid-20's narrow phase 24 us
+        // against 21). Asked once, when the pair before them is found.
+        if (previous && cursor_ + 2 < previous_.size()) {
+            const char* ahead = reinterpret_cast<const char*>(&previous_[cursor_ + 2]);
+            for (size_t line = 0; line < sizeof(ContactConstraint); line += 64) __builtin_prefetch(ahead + line);
+        }
         // Most pairs of a pile or a stack are resting ones whose contact stays what it was.
         if (previous && recycleLimit_ > 0 && refreshRestingContact(pair, a, b, *previous)) continue;
-        const double margin = marginOf(a, b);
-        Manifold m;
-        const bool recycled = previous && recycleLimit_ > 0 &&
-                              recycleManifold(previous->kept, poseOf(a), poseOf(b), extentOf(a, b), recycleLimit_, m);
-        if (!recycled) m = collidePair(a, b, std::max(margin, slop_));
-        const KeptManifold* const kept = recycled ? &previous->kept : nullptr;
-        stats_.recycled += recycled;
-        if (m.separation > margin) continue;
-        stats_.maxPenetration = std::max(stats_.maxPenetration, -m.separation);
-        // A contact that already existed last step stays with the soft solver while it is within
-        // the slop (resting bodies hover there); only pairs coming from apart are impacts.
-        // So does a pair that is near and closing too slowly to bounce (a pile settling; with
-        // gravity, near pairs moving apart too, which the pushes of others bring back): as
-        // impacts they would only be resolved again and again with e = 0. Without gravity the
-        // threshold is 0 and every impact stays exact.
-        // Two circles meet in closed form (meetingTime), to any closeness; other pairs count as
-        // touching within conservative advancement's tolerance.
-        const PairBody &A = pairBody_[a], &B = pairBody_[b];
-        // A lasting contact within the slop stays a contact whatever its approach (below): the
-        // resting pairs, most of a pile's, skip the rest of the test.
-        const bool lasting = previous && m.separation <= slop_;
-        if (settings_.continuous == Continuous::TimeOfImpact && !lasting) {
-            // gravityOn(a) == gravityOn(b): both static, both moving, or no gravity.
-            const bool closedForm = A.circle && B.circle && (A.isStatic == B.isStatic || gravity_ == Vec2::Zero());
-            const double band = closedForm ? 0.0 : toiTolerance();
-            const double touching = previous ? slop_ : band;
-            const Vec2 x = m.points[0].point;
-            const double approach = (A.pointVelocity(x) - B.pointVelocity(x)).dot(m.normal);
-            const bool settling = m.separation <= 4 * slop_ && approach < threshold_ && (approach > 0 || threshold_ > 0);
-            // A new pair that starts the step touching and closing met right at the end of the
-            // last step: an impact at t = 0.
-            const bool atStart = !previous && m.separation <= band && m.separation >= -toiTolerance() && approach > 0;
-            if (!settling && (atStart || m.separation > touching)) {
-                approaching.push_back({pair, m, margin, atStart, previous, kept});
-                continue;
-            }
-        }
-        if ((pairHasContact_[pair] = addContact(a, b, m, margin, previous, kept))) {
-            inContact[a] |= !A.isStatic;
-            inContact[b] |= !B.isStatic;
-        }
+        updatePair(pair, a, b, previous);
     }
     // A pair apart at the start meets in this step: an exact event (resolveImpacts) between
     // bodies that are free. A body already in lasting contact (part of a pile or a stack) passes
@@ -542,7 +507,7 @@ void SteppedWorld::updateContacts() {
     // a speculative contact's straight-line prediction would push too early, along the wrong
     // normal.
     const size_t lasting = contactCount_;
-    for (const Approach& p : approaching) {
+    for (const Approach& p : approaching_) {
         const auto [a, b] = pairs_[p.pair];
         if (constrained(a) || constrained(b)) {
             pairHasContact_[p.pair] = addContact(a, b, p.m, p.margin, p.previous, p.kept);
@@ -563,6 +528,55 @@ void SteppedWorld::updateContacts() {
                        });
     stats_.contacts = int(contacts_.size());
     for (const ContactConstraint& c : contacts_) stats_.points += c.pointCount;
+}
+
+// A pair's narrow phase, but for a resting one (refreshRestingContact): its manifold, recycled or
+// collided; then an approach for the time of impact (updateContacts' second loop), a contact, or
+// nothing. Out of line, so that the resting pairs' loop has the registers to itself (inlined,
+// it slowed that loop by a sixth, its values spilled to the stack).
+[[gnu::noinline]] void SteppedWorld::updatePair(size_t pair, int a, int b, const ContactConstraint* previous) {
+    const double margin = marginOf(a, b);
+    // A pair with a kept manifold (two polygons) may recycle it; others (a circle) are collided.
+    bool recycled = false;
+    const Manifold m = previous && recycleLimit_ > 0 && previous->kept.pointCount > 0
+                           ? recycledOrCollided(a, b, margin, previous->kept, recycled)
+                           : collidePair(a, b, std::max(margin, slop_));
+    const KeptManifold* const kept = recycled ? &previous->kept : nullptr;
+    stats_.recycled += recycled;
+    if (m.separation > margin) return;
+    stats_.maxPenetration = std::max(stats_.maxPenetration, -m.separation);
+    // A contact that already existed last step stays with the soft solver while it is within
+    // the slop (resting bodies hover there); only pairs coming from apart are impacts.
+    // So does a pair that is near and closing too slowly to bounce (a pile settling; with
+    // gravity, near pairs moving apart too, which the pushes of others bring back): as
+    // impacts they would only be resolved again and again with e = 0. Without gravity the
+    // threshold is 0 and every impact stays exact.
+    // Two circles meet in closed form (meetingTime), to any closeness; other pairs count as
+    // touching within conservative advancement's tolerance.
+    const PairBody &A = pairBody_[a], &B = pairBody_[b];
+    // A lasting contact within the slop stays a contact whatever its approach (below): the
+    // resting pairs, most of a pile's, skip the rest of the test.
+    const bool lasting = previous && m.separation <= slop_;
+    if (settings_.continuous == Continuous::TimeOfImpact && !lasting) {
+        // gravityOn(a) == gravityOn(b): both static, both moving, or no gravity.
+        const bool closedForm = A.circle && B.circle && (A.isStatic == B.isStatic || gravity_ == Vec2::Zero());
+        const double band = closedForm ? 0.0 : toiTolerance();
+        const double touching = previous ? slop_ : band;
+        const Vec2 x = m.points[0].point;
+        const double approach = (A.pointVelocity(x) - B.pointVelocity(x)).dot(m.normal);
+        const bool settling = m.separation <= 4 * slop_ && approach < threshold_ && (approach > 0 || threshold_ > 0);
+        // A new pair that starts the step touching and closing met right at the end of the
+        // last step: an impact at t = 0.
+        const bool atStart = !previous && m.separation <= band && m.separation >= -toiTolerance() && approach > 0;
+        if (!settling && (atStart || m.separation > touching)) {
+            approaching_.push_back({pair, m, margin, atStart, previous, kept});
+            return;
+        }
+    }
+    if ((pairHasContact_[pair] = addContact(a, b, m, margin, previous, kept))) {
+        inContact_[a] |= !A.isStatic;
+        inContact_[b] |= !B.isStatic;
+    }
 }
 
 // The speculative margin: the most the pair can close in one step, and 4 slops (0 without
@@ -616,30 +630,51 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
         carryImpulsesInOrder(c, *previous);
         return true;
     }
-    // Built on the stack and copied in: built in place (emplace_back, popped when no point is
-    // near) the constraint's bytes (448 then, 624 with its kept manifold) are zeroed with rep stos
-    // straight into memory that is no longer in L1, measured slower than this copy (pour-1000's
-    // narrow phase 167 us against 157).
-    ContactConstraint c;
+    // Written over the next slot, taken only if some point is within the margin: neither built
+    // on the stack and copied in (624 bytes) nor built anew (zeroed), as setContact and the
+    // impulses below write every field that is read before the prepare rewrites the rest.
+    ContactConstraint& c = slotForContact();
     setContact(c, a, b, m, margin);
     if (c.pointCount == 0) return false;
+    ++contactCount_;
     // A recycled manifold stays kept as it was found; a fresh one of two polygons is kept now,
-    // with a number of its own (the slots above tell kept manifolds apart by it).
-    if (kept) c.kept = *kept;
-    else if (recycleLimit_ > 0 && isConvexPolygon(bodies_[a].shape) && isConvexPolygon(bodies_[b].shape)) {
+    // with a number of its own (the slots above tell kept manifolds apart by it); with any other
+    // pair, nothing is.
+    if (kept) {
+        if (c.kept.id != kept->id) c.kept = *kept;
+    } else if (recycleLimit_ > 0 && isConvexPolygon(bodies_[a].shape) && isConvexPolygon(bodies_[b].shape)) {
         c.kept = keepManifold(m, poseOf(a), poseOf(b));
         c.kept.id = ++keptCount_;
+    } else {
+        c.kept.pointCount = 0;
+        c.kept.id = 0;
     }
+    for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
     carryImpulses(c, previous);
-    nextContact() = c;
     return true;
+}
+
+// The pair's kept manifold carried on (recycled set), or, where it may not be, a full collision.
+[[gnu::always_inline]] inline Manifold SteppedWorld::recycledOrCollided(int a, int b, double margin,
+                                                                        const KeptManifold& kept, bool& recycled) {
+    Manifold m;
+    recycled = recycleManifold(kept, poseOf(a), poseOf(b), extentOf(a, b), recycleLimit_, m);
+    if (!recycled) m = collidePair(a, b, std::max(margin, slop_));
+    return m;
 }
 
 // The next of contacts_'s slots: its elements stay from step to step (updateContacts trims
 // them to the contacts it made), so that a contact can be written over the one that was there.
 [[gnu::always_inline]] inline ContactConstraint& SteppedWorld::nextContact() {
+    ContactConstraint& c = slotForContact();
+    ++contactCount_;
+    return c;
+}
+
+// The next slot, not yet taken (nextContact takes it).
+[[gnu::always_inline]] inline ContactConstraint& SteppedWorld::slotForContact() {
     if (contactCount_ == contacts_.size()) contacts_.emplace_back();
-    return contacts_[contactCount_++];
+    return contacts_[contactCount_];
 }
 
 // The pair's mu, e and spring, and m's points within the margin (pointCount 0: none is).
@@ -719,7 +754,7 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
     // (marginOf(a, b) >= floor: the bodies are finite at a step's start, their closing >= 0.)
     const double floor = settings_.continuous == Continuous::Off ? 0.0 : 4 * slop_;
     double margin = -INFINITY;  // not yet worked out
-    auto withinMargin = [&](double separation) {
+    auto withinMargin = [&](double separation) [[gnu::always_inline]] {
         if (separation <= floor) return true;
         if (margin == -INFINITY) margin = marginOf(a, b);
         return separation <= margin;

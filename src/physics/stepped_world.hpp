@@ -128,6 +128,7 @@ private:
     void setPoint(ContactPointConstraint& cp, int a, int b, const Vec2& point, double separation);
     void carryImpulsesInOrder(ContactConstraint& c, const ContactConstraint& previous);
     bool refreshRestingContact(size_t pair, int a, int b, const ContactConstraint& previous);
+    void updatePair(size_t pair, int a, int b, const ContactConstraint* previous);
     double marginOf(int a, int b) const;  // the pair's speculative margin (m)
     Pose poseOf(int i) const;             // at the step's start
     double extentOf(int a, int b) const;  // the larger moving body's bounding radius
@@ -146,6 +147,8 @@ private:
     void carryImpulses(ContactConstraint& fresh, const ContactConstraint* old);
     double carryDistance(int a, int b) const;  // m: an old point this near a new one warm-starts it
     ContactConstraint& nextContact();          // a slot of contacts_ for the next contact of the step
+    ContactConstraint& slotForContact();       // the same slot, not yet taken
+    Manifold recycledOrCollided(int a, int b, double margin, const KeptManifold& kept, bool& recycled);
     size_t contactCount_ = 0;                  // contacts_'s slots written in this step
     std::uint64_t keptCount_ = 0;              // kept manifolds made so far (each one's KeptManifold::id)
     bool hasContactNow(int a, int b) const;  // the pair has one in this step
