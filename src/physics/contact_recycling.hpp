@@ -57,8 +57,12 @@ inline bool withinRecycleLimit(const KeptManifold& k, const Pose& body1, const P
     // moved < limit, without a square root: the turn's share first, then the centre's distance.
     const double turned = extent * std::abs(body2.angle - body1.angle - k.relativeAngle);
     if (!(turned < limit)) return false;  // NaN included
-    const Vec2 shift = body1.turn.applyInverse(Vec2(body2.position - body1.position)) - k.relativePosition;
-    return shift.squaredNorm() < (limit - turned) * (limit - turned);
+    // body1.turn.applyInverse(body2.position - body1.position) - k.relativePosition, and its
+    // squared norm, coordinate by coordinate (the same sums: see carriedPoint).
+    const double dx = body2.position.x() - body1.position.x(), dy = body2.position.y() - body1.position.y();
+    const double shiftX = (body1.turn.c * dx + body1.turn.s * dy) - k.relativePosition.x();
+    const double shiftY = (-body1.turn.s * dx + body1.turn.c * dy) - k.relativePosition.y();
+    return shiftX * shiftX + shiftY * shiftY < (limit - turned) * (limit - turned);
 }
 
 // The kept normal, turned with the face it belongs to.
@@ -67,21 +71,22 @@ inline Vec2 carriedNormal(const KeptManifold& k, const Pose& body1, const Pose& 
 }
 
 // Kept point i carried on: its two anchors, found at one place, now apart by how the bodies
-// moved; the point is midway between them, and its separation has changed by how far apart
-// they moved along the (carried) normal.
+// moved; the point (x, y) is midway between them, and its separation has changed by how far
+// apart they moved along the (carried) normal.
 // Written coordinate by coordinate, the same sums as Rotation::apply, Vec2's + and - and dot
 // (so the same bits): built as Vec2s from two halves, then read whole, the compiler spilled
 // them to the stack and stalled on reading back what it had just written in two (pyramid-20's
 // narrow phase went from 21 us to 33 with an unrelated change that moved its registers).
 inline void carriedPoint(const KeptManifold& k, int i, const Pose& body1, const Pose& body2, const Vec2& normal,
-                         Vec2& point, double& separation) {
+                         double& x, double& y, double& separation) {
     const double a1x = k.anchor1[i].x(), a1y = k.anchor1[i].y(), a2x = k.anchor2[i].x(), a2y = k.anchor2[i].y();
     const double on1x = body1.position.x() + (body1.turn.c * a1x - body1.turn.s * a1y);
     const double on1y = body1.position.y() + (body1.turn.s * a1x + body1.turn.c * a1y);
     const double on2x = body2.position.x() + (body2.turn.c * a2x - body2.turn.s * a2y);
     const double on2y = body2.position.y() + (body2.turn.s * a2x + body2.turn.c * a2y);
     const double apartX = on2x - on1x, apartY = on2y - on1y;
-    point = Vec2(on1x + 0.5 * apartX, on1y + 0.5 * apartY);
+    x = on1x + 0.5 * apartX;
+    y = on1y + 0.5 * apartY;
     separation = k.separation[i] + (apartX * normal.x() + apartY * normal.y());
 }
 
@@ -99,7 +104,9 @@ inline bool recycleManifold(const KeptManifold& k, const Pose& body1, const Pose
     double change = INFINITY;  // the least change of a point's separation
     for (int i = 0; i < k.pointCount; ++i) {
         ContactPoint& p = m.points[i];
-        carriedPoint(k, i, body1, body2, m.normal, p.point, p.separation);
+        double x, y;
+        carriedPoint(k, i, body1, body2, m.normal, x, y, p.separation);
+        p.point = Vec2(x, y);
         p.feature = k.feature[i];
         change = std::min(change, p.separation - k.separation[i]);
     }

@@ -734,6 +734,16 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
     }
 }
 
+// A Vec2 written with one 16-byte store rather than two 8-byte ones. Read back whole soon after
+// (the impulse carry reads localAnchorA at once), two halves cannot be forwarded from the store
+// buffer, and the load waits for them to reach the cache: that stall alone was a sixth of
+// pyramid-20's narrow phase.
+[[gnu::always_inline]] inline void storeWhole(Vec2& to, double x, double y) {
+    typedef double Pair __attribute__((vector_size(16)));
+    const Pair both = {x, y};
+    __builtin_memcpy(to.data(), &both, sizeof both);
+}
+
 // The resting pair's path through updateContacts, taken in one go: the pair's last contact has a
 // kept manifold, which recycles (recycleManifold), every point of which stays within the margin
 // and the manifold within the slop, so that the general path would find it a lasting contact,
@@ -747,8 +757,7 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
     const Pose A = poseOf(a), B = poseOf(b);
     if (!withinRecycleLimit(k, A, B, extentOf(a, b), recycleLimit_)) return false;
     const Vec2 normal = carriedNormal(k, A, B);
-    std::array<Vec2, 2> point;
-    std::array<double, 2> separation{};
+    std::array<double, 2> x{}, y{}, separation{};  // each carried point and its separation
     // The pair's speculative margin is worked out only for a point beyond its least value, which
     // the resting pairs' points seldom are: its square root was a tenth of this path's time.
     // (marginOf(a, b) >= floor: the bodies are finite at a step's start, their closing >= 0.)
@@ -761,7 +770,7 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
     };
     double change = INFINITY;  // as recycleManifold finds the manifold's separation
     for (int i = 0; i < k.pointCount; ++i) {
-        carriedPoint(k, i, A, B, normal, point[i], separation[i]);
+        carriedPoint(k, i, A, B, normal, x[i], y[i], separation[i]);
         if (!withinMargin(separation[i])) return false;
         change = std::min(change, separation[i] - k.separation[i]);
     }
@@ -771,7 +780,15 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
     if (c.kept.id != k.id) c.kept = k;
     setPair(c, a, b, normal);
     c.pointCount = k.pointCount;
-    for (int i = 0; i < k.pointCount; ++i) setPoint(c.points[i], a, b, point[i], separation[i]);
+    for (int i = 0; i < k.pointCount; ++i) {
+        // setPoint's sums, coordinate by coordinate (see carriedPoint): the same bits.
+        ContactPointConstraint& cp = c.points[i];
+        const double rAx = x[i] - A.position.x(), rAy = y[i] - A.position.y();
+        storeWhole(cp.rA, rAx, rAy);
+        storeWhole(cp.rB, x[i] - B.position.x(), y[i] - B.position.y());
+        cp.baseSeparation = separation[i];
+        storeWhole(cp.localAnchorA, A.turn.c * rAx + A.turn.s * rAy, -A.turn.s * rAx + A.turn.c * rAy);
+    }
     carryImpulsesInOrder(c, previous);
     stats_.recycled += 1;
     stats_.maxPenetration = std::max(stats_.maxPenetration, -manifoldSeparation);
