@@ -30,7 +30,8 @@ namespace {
 // same answer for NaN) as the one-by-one solver's.
 [[gnu::always_inline]] inline Wide maxOf(Wide a, Wide b) { return a < b ? b : a; }
 [[gnu::always_inline]] inline Wide clampOf(Wide v, Wide lo, Wide hi) { return v < lo ? lo : (hi < v ? hi : v); }
-[[gnu::always_inline]] inline bool anyOf(WideMask m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+// Some lane's mask is set (every lane's is all ones or all zeros: its sign bit tells).
+[[gnu::always_inline]] inline bool anyOf(WideMask m) { return __builtin_ia32_movmskpd256(Wide(m)) != 0; }
 
 // The two bodies of each lane, as the solver needs them in a pass.
 struct Lanes {
