@@ -148,51 +148,71 @@ TEST_CASE("contact colouring: no two contacts of a colour share a moving body, a
     CHECK(again.start == colours.start);
 }
 
-TEST_CASE("wide contact solve: four contacts at a time give the same bits as one at a time in the colours' order") {
+TEST_CASE("wide contact solve: four contacts at a time give the same bits as one at a time in the colours' order, with either kernels") {
     if (!WideContacts::available()) {
         MESSAGE("this CPU has no AVX2: the wide solver is never used here, so there is nothing to compare");
         return;
     }
-    for (const bool rotation : {true, false})
-        for (const unsigned seed : {1u, 2u, 3u}) {
-            INFO("seed " << seed << (rotation ? ", with rotation" : ", without rotation"));
-            // 20 bodies and 300 contacts overflow the colours; 300 bodies and 400 contacts do not.
-            for (const auto& [n, m] : {std::pair(20, 300), std::pair(300, 400)}) {
-                Problem one = randomProblem(seed, n, 3, m, rotation);
-                Problem wide = one;
-                // What the prepare gives is left for the wide path to find again.
-                for (ContactConstraint& c : wide.contacts)
-                    for (ContactPointConstraint& cp : c.points) cp.normalMass = cp.tangentMass = cp.relativeVelocity = NAN;
-                ContactColours colours;
-                std::vector<std::uint64_t> scratch;
-                colourContacts(one.contacts, one.moving, colours, scratch);
-                WideContacts w;
-                w.load(wide.contacts, colours, wide.bodies, wide.moving, rotation, true);
-                prepareContacts(wide.contacts, w.overflow(), wide.bodies, rotation, true);
-                CHECK(w.overflow().empty() == (n == 300));
-                ContactSolveSettings s;
-                s.invH = 240;
-                s.friction = true;
-                s.rotation = rotation;
-                // A sub-step's passes: warm start, the biased solve, the relax pass, twice over
-                // with the point order alternating.
-                for (int pass = 0; pass < 2; ++pass) {
-                    warmStartContacts(one.contacts, colours.order, one.bodies, rotation);
-                    w.warmStart(wide.bodies);
-                    warmStartContacts(wide.contacts, w.overflow(), wide.bodies, rotation);
-                    for (const bool bias : {true, false}) {
-                        s.reverse = !s.reverse;
-                        solveContacts(one.contacts, colours.order, one.bodies, s, bias);
-                        w.solve(wide.bodies, s, bias);
-                        solveContacts(wide.contacts, w.overflow(), wide.bodies, s, bias);
-                    }
-                }
-                w.store(wide.contacts);
-                requireSame(one, wide);
-                // The problem is not trivial: impulses changed and bodies were pushed.
-                CHECK(std::any_of(one.bodies.begin(), one.bodies.end(), [](const SolverBody& b) { return b.pushed; }));
-            }
+    for (const WideKernels kernels : {WideKernels::Avx2, WideKernels::Avx512}) {
+        if (!WideContacts::available(kernels)) {
+            MESSAGE("this CPU has no AVX-512 (F and VL): its kernels are never used here");
+            continue;
         }
+        INFO((kernels == WideKernels::Avx2 ? "AVX2 kernels" : "AVX-512 kernels"));
+        for (const bool rotation : {true, false})
+            for (const unsigned seed : {1u, 2u, 3u}) {
+                INFO("seed " << seed << (rotation ? ", with rotation" : ", without rotation"));
+                // 20 bodies and 300 contacts overflow the colours; 300 bodies and 400 contacts do not.
+                for (const auto& [n, m] : {std::pair(20, 300), std::pair(300, 400)}) {
+                    Problem one = randomProblem(seed, n, 3, m, rotation);
+                    Problem wide = one;
+                    // What the prepare gives is left for the wide path to find again.
+                    for (ContactConstraint& c : wide.contacts)
+                        for (ContactPointConstraint& cp : c.points) cp.normalMass = cp.tangentMass = cp.relativeVelocity = NAN;
+                    ContactColours colours;
+                    std::vector<std::uint64_t> scratch;
+                    colourContacts(one.contacts, one.moving, colours, scratch);
+                    WideContacts w(kernels);
+                    CHECK(w.kernels() == kernels);
+                    w.load(wide.contacts, colours, wide.bodies, wide.moving, rotation, true);
+                    prepareContacts(wide.contacts, w.overflow(), wide.bodies, rotation, true);
+                    CHECK(w.overflow().empty() == (n == 300));
+                    ContactSolveSettings s;
+                    s.invH = 240;
+                    s.friction = true;
+                    s.rotation = rotation;
+                    // A sub-step's passes: warm start, the biased solve, the relax pass, twice over
+                    // with the point order alternating.
+                    for (int pass = 0; pass < 2; ++pass) {
+                        warmStartContacts(one.contacts, colours.order, one.bodies, rotation);
+                        w.warmStart(wide.bodies);
+                        warmStartContacts(wide.contacts, w.overflow(), wide.bodies, rotation);
+                        for (const bool bias : {true, false}) {
+                            s.reverse = !s.reverse;
+                            solveContacts(one.contacts, colours.order, one.bodies, s, bias);
+                            w.solve(wide.bodies, s, bias);
+                            solveContacts(wide.contacts, w.overflow(), wide.bodies, s, bias);
+                        }
+                    }
+                    w.store(wide.contacts);
+                    requireSame(one, wide);
+                    // The problem is not trivial: impulses changed and bodies were pushed.
+                    CHECK(std::any_of(one.bodies.begin(), one.bodies.end(), [](const SolverBody& b) { return b.pushed; }));
+                }
+            }
+    }
+}
+
+TEST_CASE("wide contact solve: the best kernels the CPU has are the default, and kernels it lacks are refused") {
+    if (!WideContacts::available()) {
+        MESSAGE("this CPU has no AVX2: the wide solver is never used here");
+        return;
+    }
+    const bool avx512 = WideContacts::available(WideKernels::Avx512);
+    CHECK(WideContacts().kernels() == (avx512 ? WideKernels::Avx512 : WideKernels::Avx2));
+    CHECK(WideContacts::available(WideKernels::Avx2));
+    if (avx512) CHECK_NOTHROW(WideContacts(WideKernels::Avx512));
+    else CHECK_THROWS_AS(WideContacts(WideKernels::Avx512), std::invalid_argument);
 }
 
 TEST_CASE("wide contact solve: passes given other bodies than the blocks were loaded with are refused, not read wrong") {

@@ -51,11 +51,21 @@ struct WideBlock {
     bool twoPoints, anyBlock, anyFriction;  // some lane has a second point, a block solve, friction
 };
 
+// The instruction set of the kernels' copy that runs: both copies are compiled from the same
+// source (contact_solver_wide_kernels.inl) and give the same bits.
+enum class WideKernels { Avx2, Avx512 };
+
 class WideContacts {
 public:
     // The kernels need AVX2; without it the stepped solver solves the same colours one contact
     // at a time (solveContacts over ContactColours::order), which gives the same bits.
     static bool available();
+    static bool available(WideKernels kernels);  // AVX-512: F and VL
+    // With the best kernels the CPU has (AVX-512 where it has them, else AVX2), or with the ones
+    // asked for (std::invalid_argument if the CPU lacks their instruction set).
+    WideContacts();
+    explicit WideContacts(WideKernels kernels);
+    WideKernels kernels() const { return kernels_; }
     // Packs the coloured contacts (every colour but the overflow) into blocks, then prepares
     // them four at a time: prepareContact's arithmetic lane by lane, so the same bits. Only the
     // bodies `moving` marks (per body: not static) are written by the passes. The prepared
@@ -75,6 +85,7 @@ public:
     std::span<const int> overflow() const { return overflow_; }
 
 private:
+    WideKernels kernels_;
     std::vector<WideBlock> blocks_;
     std::span<const int> overflow_;
     const SolverBody* loaded_ = nullptr;  // the bodies load() saw: warmStart and solve must get the same
