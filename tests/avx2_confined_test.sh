@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The AVX2 code of the wide contact solver (src/physics/contact_solver_wide.cpp, compiled for AVX2
-# in one pragma region and called only where the CPU has it) must stay in its own kernels: an
-# inline function of a header compiled there for AVX2 and shared out of line with the rest of the
-# program would crash a CPU without AVX2 anywhere it is called. Lists every function of the
-# binary that holds a VEX-encoded (AVX) instruction and fails unless each is a wide kernel (a
-# function taking WideBlock). Exits 77 (skipped) without objdump.
+# The AVX2 and AVX-512 code of the wide contact solver (src/physics/contact_solver_wide.cpp: its
+# kernels compiled once for each in a pragma region, each called only where the CPU has it) must
+# stay in its own kernels: an inline function of a header compiled there for AVX and shared out of
+# line with the rest of the program would crash a CPU without it anywhere it is called. Lists
+# every function of the binary that holds a VEX- or EVEX-encoded (AVX, AVX-512) instruction on
+# xmm or ymm registers and fails unless each is a wide kernel (a function taking WideBlock).
+# Exits 77 (skipped) without objdump.
 #   tests/avx2_confined_test.sh BINARY
 set -euo pipefail
 binary="$1"
