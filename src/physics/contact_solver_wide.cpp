@@ -15,9 +15,9 @@ const SolverBody* noBody() {
 
 // The kernels, compiled for AVX2 (4 doubles to a register) and again for AVX-512 whatever the
 // rest of the build targets; each is called only where the CPU has its instruction set
-// (WideContacts::available, WideContacts::kernels). They touch plain arrays and built-in vectors only, so
-// that no template of a header (std::vector, Eigen) is instantiated for AVX here and then
-// shared, out of line, with code run on any CPU.
+// (WideContacts::available, WideContacts::kernels). They touch plain arrays and built-in vectors
+// only, so that no template of a header (std::vector, Eigen) is instantiated for AVX here and
+// then shared, out of line, with code run on any CPU.
 #if defined(__clang__)
 #pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
 #else

@@ -2,7 +2,8 @@
 // there, each time in a namespace of its own for one instruction set: AVX2, and AVX-512 (F and
 // VL) where the CPU has it. The source is the same, and so is every operation of every lane: the
 // same bits on either (no fused multiply-add: -ffp-contract=off). With AVX-512 the compiler has
-// 32 vector registers rather than 16, and the solve's values no longer spill to the stack.
+// 32 vector registers rather than 16, and spills far fewer of the solve's values to the stack
+// (pyramid-20's sub-steps take a quarter less time).
 //
 // Included only by contact_solver_wide.cpp, inside a target region and a namespace.
 
