@@ -498,6 +498,8 @@ void SteppedWorld::updateContacts() {
         }
         // Most pairs of a pile or a stack are resting ones whose contact stays what it was.
         if (previous && recycleLimit_ > 0 && refreshRestingContact(pair, a, b, *previous)) continue;
+        // Two circles, a pile of balls': apart beyond the margin, or a lasting contact.
+        if (pairBody_[a].circle && pairBody_[b].circle && updateCirclePair(pair, a, b, previous)) continue;
         updatePair(pair, a, b, previous);
     }
     // A pair apart at the start meets in this step: an exact event (resolveImpacts) between
@@ -577,6 +579,39 @@ void SteppedWorld::updateContacts() {
         inContact_[a] |= !A.isStatic;
         inContact_[b] |= !B.isStatic;
     }
+}
+
+// Two circles' path through updateContacts where it is short: collide()'s circle sums
+// (collideCircles) from the step's start, then, as updatePair, nothing for a pair apart beyond
+// the margin, or a lasting contact (addContact's fresh path: a circle keeps no manifold). The
+// same bits as updatePair, without the Manifold, the shape dispatch and the 272-byte Bodies.
+// False, having changed nothing the step keeps, for a pair within the margin that is no lasting
+// contact (updatePair weighs its approach for the time of impact).
+[[gnu::always_inline]] inline bool SteppedWorld::updateCirclePair(size_t pair, int a, int b,
+                                                                  const ContactConstraint* previous) {
+    const PairBody &A = pairBody_[a], &B = pairBody_[b];
+    const double ra = radius_[a], rb = radius_[b];  // boundingRadius: a circle's radius
+    const Vec2 d = B.position - A.position;
+    const double dist = d.norm();
+    const double separation = dist - ra - rb;
+    const double margin = marginOf(a, b);
+    if (separation > margin) return true;  // apart: no contact
+    if (!(previous && separation <= slop_)) return false;
+    // Coincident centres have no line of centres; +x is a deterministic choice.
+    const Vec2 normal = dist > 0 ? Vec2(d / dist) : Vec2(1.0, 0.0);
+    stats_.maxPenetration = std::max(stats_.maxPenetration, -separation);
+    ContactConstraint& c = nextContact();
+    setPair(c, a, b, normal);
+    c.pointCount = 1;
+    setPoint(c.points[0], a, b, A.position + normal * (ra + 0.5 * separation), separation);
+    c.kept.pointCount = 0;
+    c.kept.id = 0;
+    for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
+    carryImpulses(c, previous);
+    pairHasContact_[pair] = 1;
+    inContact_[a] |= !A.isStatic;
+    inContact_[b] |= !B.isStatic;
+    return true;
 }
 
 // The speculative margin: the most the pair can close in one step, and 4 slops (0 without

@@ -129,6 +129,7 @@ private:
     void carryImpulsesInOrder(ContactConstraint& c, const ContactConstraint& previous);
     bool refreshRestingContact(size_t pair, int a, int b, const ContactConstraint& previous);
     void updatePair(size_t pair, int a, int b, const ContactConstraint* previous);
+    bool updateCirclePair(size_t pair, int a, int b, const ContactConstraint* previous);
     double marginOf(int a, int b) const;  // the pair's speculative margin (m)
     Pose poseOf(int i) const;             // at the step's start
     double extentOf(int a, int b) const;  // the larger moving body's bounding radius
