@@ -575,10 +575,14 @@ void SteppedWorld::updateContacts() {
             return;
         }
     }
-    if ((pairHasContact_[pair] = addContact(a, b, m, margin, previous, kept))) {
-        inContact_[a] |= !A.isStatic;
-        inContact_[b] |= !B.isStatic;
-    }
+    if (addContact(a, b, m, margin, previous, kept)) markInContact(pair, a, b);
+}
+
+// The pair has a lasting contact this step: its moving bodies are in contact (constrained).
+[[gnu::always_inline]] inline void SteppedWorld::markInContact(size_t pair, int a, int b) {
+    pairHasContact_[pair] = 1;
+    inContact_[a] |= !pairBody_[a].isStatic;
+    inContact_[b] |= !pairBody_[b].isStatic;
 }
 
 // Two circles' path through updateContacts where it is short: collide()'s circle sums
@@ -603,14 +607,12 @@ void SteppedWorld::updateContacts() {
     ContactConstraint& c = nextContact();
     setPair(c, a, b, normal);
     c.pointCount = 1;
-    setPoint(c.points[0], a, b, A.position + normal * (ra + 0.5 * separation), separation);
+    const Vec2 point = A.position + normal * (ra + 0.5 * separation);
+    setPoint(c.points[0], a, b, point.x(), point.y(), separation);
     c.kept.pointCount = 0;
     c.kept.id = 0;
-    for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
     carryImpulses(c, previous);
-    pairHasContact_[pair] = 1;
-    inContact_[a] |= !A.isStatic;
-    inContact_[b] |= !B.isStatic;
+    markInContact(pair, a, b);
     return true;
 }
 
@@ -684,7 +686,6 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
         c.kept.pointCount = 0;
         c.kept.id = 0;
     }
-    for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
     carryImpulses(c, previous);
     return true;
 }
@@ -712,6 +713,16 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
     return contacts_[contactCount_];
 }
 
+// A Vec2 written with one 16-byte store rather than two 8-byte ones. Read back whole soon after
+// (the impulse carry reads localAnchorA at once), two halves cannot be forwarded from the store
+// buffer, and the load waits for them to reach the cache: that stall alone was a sixth of
+// pyramid-20's narrow phase.
+[[gnu::always_inline]] inline void storeWhole(Vec2& to, double x, double y) {
+    typedef double Pair __attribute__((vector_size(16)));
+    const Pair both = {x, y};
+    __builtin_memcpy(to.data(), &both, sizeof both);
+}
+
 // The pair's mu, e and spring, and m's points within the margin (pointCount 0: none is).
 [[gnu::always_inline]] inline void SteppedWorld::setContact(ContactConstraint& c, int a, int b, const Manifold& m,
                                                             double margin) {
@@ -719,7 +730,7 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
     c.pointCount = 0;
     for (int i = 0; i < m.pointCount; ++i) {
         if (m.points[i].separation > margin) continue;
-        setPoint(c.points[c.pointCount++], a, b, m.points[i].point, m.points[i].separation);
+        setPoint(c.points[c.pointCount++], a, b, m.points[i].point.x(), m.points[i].point.y(), m.points[i].separation);
     }
 }
 
@@ -740,13 +751,18 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
     c.softness = (pairBody_[a].isStatic || pairBody_[b].isStatic) ? staticSoftness_ : softness_;
 }
 
-// A contact point at `point` (world, m), `separation` apart at the step's start.
-[[gnu::always_inline]] inline void SteppedWorld::setPoint(ContactPointConstraint& cp, int a, int b, const Vec2& point,
+// A contact point at (x, y) (world, m), `separation` apart at the step's start: the arms from
+// the centres and the anchor on A (rotate(rA, -angle), Rotation::applyInverse's sums), coordinate
+// by coordinate and each written whole (storeWhole; carryImpulses reads localAnchorA at once).
+[[gnu::always_inline]] inline void SteppedWorld::setPoint(ContactPointConstraint& cp, int a, int b, double x, double y,
                                                           double separation) {
-    cp.rA = point - pairBody_[a].position;
-    cp.rB = point - pairBody_[b].position;
+    const Vec2 &pa = pairBody_[a].position, &pb = pairBody_[b].position;
+    const Rotation& turn = turn_[a];
+    const double rAx = x - pa.x(), rAy = y - pa.y();
+    storeWhole(cp.rA, rAx, rAy);
+    storeWhole(cp.rB, x - pb.x(), y - pb.y());
     cp.baseSeparation = separation;
-    cp.localAnchorA = turn_[a].applyInverse(cp.rA);  // rotate(rA, -angle), same bits
+    storeWhole(cp.localAnchorA, turn.c * rAx + turn.s * rAy, -turn.s * rAx + turn.c * rAy);
 }
 
 // The last step's impulses point for point, which is what carryImpulses gives a contact when
@@ -763,21 +779,9 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
         cp.normalImpulse = old.normalImpulse;
         cp.tangentImpulse = old.tangentImpulse;
     }
-    if (!inPlace) {
-        for (ContactPointConstraint& cp : c.points) cp.normalImpulse = cp.tangentImpulse = 0;
-        carryImpulses(c, &previous);
-    }
+    if (!inPlace) carryImpulses(c, &previous);
 }
 
-// A Vec2 written with one 16-byte store rather than two 8-byte ones. Read back whole soon after
-// (the impulse carry reads localAnchorA at once), two halves cannot be forwarded from the store
-// buffer, and the load waits for them to reach the cache: that stall alone was a sixth of
-// pyramid-20's narrow phase.
-[[gnu::always_inline]] inline void storeWhole(Vec2& to, double x, double y) {
-    typedef double Pair __attribute__((vector_size(16)));
-    const Pair both = {x, y};
-    __builtin_memcpy(to.data(), &both, sizeof both);
-}
 
 // The resting pair's path through updateContacts, taken in one go: the pair's last contact has a
 // kept manifold, which recycles (recycleManifold), every point of which stays within the margin
@@ -815,21 +819,11 @@ const WorldPolygon& SteppedWorld::worldPolygonOf(int i) {
     if (c.kept.id != k.id) c.kept = k;
     setPair(c, a, b, normal);
     c.pointCount = k.pointCount;
-    for (int i = 0; i < k.pointCount; ++i) {
-        // setPoint's sums, coordinate by coordinate (see carriedPoint): the same bits.
-        ContactPointConstraint& cp = c.points[i];
-        const double rAx = x[i] - A.position.x(), rAy = y[i] - A.position.y();
-        storeWhole(cp.rA, rAx, rAy);
-        storeWhole(cp.rB, x[i] - B.position.x(), y[i] - B.position.y());
-        cp.baseSeparation = separation[i];
-        storeWhole(cp.localAnchorA, A.turn.c * rAx + A.turn.s * rAy, -A.turn.s * rAx + A.turn.c * rAy);
-    }
+    for (int i = 0; i < k.pointCount; ++i) setPoint(c.points[i], a, b, x[i], y[i], separation[i]);
     carryImpulsesInOrder(c, previous);
     stats_.recycled += 1;
     stats_.maxPenetration = std::max(stats_.maxPenetration, -manifoldSeparation);
-    pairHasContact_[pair] = 1;
-    inContact_[a] |= !pairBody_[a].isStatic;
-    inContact_[b] |= !pairBody_[b].isStatic;
+    markInContact(pair, a, b);
     return true;
 }
 
@@ -1190,6 +1184,8 @@ bool SteppedWorld::hasContactNow(int a, int b) const {
 double SteppedWorld::carryDistance(int a, int b) const { return 0.1 * std::min(radius_[a], radius_[b]) + 2 * slop_; }
 
 void SteppedWorld::carryImpulses(ContactConstraint& fresh, const ContactConstraint* old) {
+    // A contact is written over a slot (nextContact): every impulse starts at 0.
+    for (ContactPointConstraint& cp : fresh.points) cp.normalImpulse = cp.tangentImpulse = 0;
     if (!settings_.warmStart || !old) return;
     if (old->normal.dot(fresh.normal) < 0.95) return;  // the contact turned: start afresh
     const double near = carryDistance(fresh.a, fresh.b);

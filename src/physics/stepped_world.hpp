@@ -125,7 +125,8 @@ private:
                     const KeptManifold* kept);
     void setContact(ContactConstraint& c, int a, int b, const Manifold& m, double margin);
     void setPair(ContactConstraint& c, int a, int b, const Vec2& normal);
-    void setPoint(ContactPointConstraint& cp, int a, int b, const Vec2& point, double separation);
+    void setPoint(ContactPointConstraint& cp, int a, int b, double x, double y, double separation);
+    void markInContact(size_t pair, int a, int b);
     void carryImpulsesInOrder(ContactConstraint& c, const ContactConstraint& previous);
     bool refreshRestingContact(size_t pair, int a, int b, const ContactConstraint& previous);
     void updatePair(size_t pair, int a, int b, const ContactConstraint* previous);
@@ -145,7 +146,7 @@ private:
         double t;  // s after the start of the step
         int a, b;
     };
-    void carryImpulses(ContactConstraint& fresh, const ContactConstraint* old);
+    void carryImpulses(ContactConstraint& fresh, const ContactConstraint* old);  // sets every point's impulses
     double carryDistance(int a, int b) const;  // m: an old point this near a new one warm-starts it
     ContactConstraint& nextContact();          // a slot of contacts_ for the next contact of the step
     ContactConstraint& slotForContact();       // the same slot, not yet taken
@@ -201,8 +202,8 @@ private:
     };
     std::vector<Approach> approaching_;
     std::vector<ContactConstraint> contacts_, previous_;
-    bool anyRestitution_ = false;
-    bool uniformRules_ = true;     // no pair rules or bodies' own e: every pair has the scene's mu and e (setPair)  // some contact of the step has e > 0 (else applyRestitution has nothing to do)
+    bool anyRestitution_ = false;  // some contact of the step has e > 0 (else applyRestitution has nothing to do)
+    bool uniformRules_ = true;     // no pair rules or bodies' own e: every pair has the scene's mu and e (setPair)
     Softness softness_, staticSoftness_;  // the contacts' springs for this step (updateContacts)
     std::vector<SolverBody> solver_;
     std::vector<char> moving_;               // per body: not static (colourContacts)
